@@ -1,0 +1,37 @@
+add_library(mps
+  dictionary/Tokenizer.cpp
+  dictionary/Dictionary.cpp
+  dictionary/DictionaryParser.cpp
+  case/ControlDict.cpp
+  case/MpsSchemes.cpp
+  case/MpsSolution.cpp
+  case/ParticleDict.cpp
+  case/MotionDict.cpp
+  case/PhysicalProperties.cpp
+  case/Case.cpp
+  particles/Particles.cpp
+  particles/ParticleGenerator.cpp
+  mps/CellList.cpp
+  mps/NumberDensity.cpp
+  mps/ReferenceBackend.cpp
+  mps/TimeControl.cpp
+  mps/Simulation.cpp
+  io/VtuWriterBuiltin.cpp
+  io/VtuWriter.cpp
+  io/PvdWriter.cpp
+  io/RestartState.cpp
+  io/FunctionObjects.cpp
+  io/AtomicFile.cpp
+  io/PhaseTimers.cpp
+)
+target_include_directories(mps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/opencl)
+target_link_libraries(mps PUBLIC Eigen3::Eigen)
+if(MPS_WITH_VTK)
+  target_sources(mps PRIVATE io/VtuWriterVtk.cpp)
+  target_compile_definitions(mps PUBLIC MPS_WITH_VTK)
+  target_link_libraries(mps PRIVATE VTK::IOXML VTK::CommonCore VTK::CommonDataModel)
+endif()
+if(MPS_WITH_SUITESPARSE)
+  target_compile_definitions(mps PUBLIC MPS_WITH_SUITESPARSE)
+  target_link_libraries(mps PUBLIC SuiteSparse::SuiteSparse)
+endif()

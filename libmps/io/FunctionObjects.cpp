@@ -1,0 +1,136 @@
+#include "FunctionObjects.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <limits>
+#include <stdexcept>
+
+#include "io/TimeName.hpp"
+#include "mps/NumberDensity.hpp"
+
+namespace mps {
+
+namespace {
+
+constexpr double defaultRadiusInSpacings = 2.1;
+
+double radiusOf(const Case& c, const FunctionObjectSettings& f) {
+    return f.radius > 0 ? f.radius : defaultRadiusInSpacings * c.particles.spacing;
+}
+
+// A file in the probes format: '# Probe i (x y z)' lines, a '# Time' header,
+// then one row per time.
+class ProbesFormatFile : public FunctionObject {
+public:
+    ProbesFormatFile(const Case& c, const FunctionObjectSettings& f, double startTime, const std::string& field)
+        : case_(c), settings_(f) {
+        const std::filesystem::path dir = c.dir / "postProcessing" / f.name / timeName(startTime);
+        std::filesystem::create_directories(dir);
+        out_.open(dir / field, std::ios::trunc);
+        if (!out_) throw std::runtime_error("cannot write '" + (dir / field).string() + "'");
+        out_ << std::setprecision(std::numeric_limits<double>::max_digits10 - 2);
+        for (std::size_t i = 0; i < f.locations.size(); ++i) {
+            const Vector3& l = f.locations[i];
+            out_ << "# Probe " << i << " (" << l[0] << ' ' << l[1] << ' ' << l[2] << ")\n";
+        }
+        out_ << '#' << std::setw(width - 1) << "Probe";
+        for (std::size_t i = 0; i < f.locations.size(); ++i) out_ << std::setw(width) << i;
+        out_ << "\n#" << std::setw(width - 1) << "Time" << '\n';
+    }
+
+protected:
+    void writeRow(double time, const std::vector<double>& values) {
+        out_ << std::setw(width) << time;
+        for (double v : values) out_ << std::setw(width) << v;
+        out_ << '\n';
+        out_.flush();  // a diverging run keeps every row it reached
+    }
+
+    static constexpr int width = 18;
+    const Case& case_;
+    FunctionObjectSettings settings_;
+    std::ofstream out_;
+};
+
+class Probes : public ProbesFormatFile {
+public:
+    Probes(const Case& c, const FunctionObjectSettings& f, double t0) : ProbesFormatFile(c, f, t0, "p") {}
+    void execute(double time, const Particles& particles) override {
+        writeRow(time, probePressures(case_, settings_, particles));
+    }
+};
+
+class Elevation : public ProbesFormatFile {
+public:
+    Elevation(const Case& c, const FunctionObjectSettings& f, double t0) : ProbesFormatFile(c, f, t0, "elevation") {}
+    void execute(double time, const Particles& particles) override {
+        writeRow(time, surfaceElevations(case_, settings_, particles));
+    }
+};
+
+}  // namespace
+
+std::vector<double> probePressures(const Case& c, const FunctionObjectSettings& f, const Particles& s) {
+    const double re = radiusOf(c, f);
+    std::vector<double> values;
+    for (const Vector3& l : f.locations) {
+        double weighted = 0, weights = 0;
+        for (std::size_t i = 0; i < s.size(); ++i) {
+            if (s.type[i] == static_cast<int>(ParticleType::Dummy)) continue;
+            const double dx = s.x[i] - l[0], dy = s.y[i] - l[1];
+            const double dz = c.particles.dimensions == 3 ? s.z[i] - l[2] : 0.0;
+            const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
+            if (r >= re) continue;
+            const double w = kernelWeight(c.schemes, std::max(r, 1e-9 * re), re);
+            weighted += w * s.p[i];
+            weights += w;
+        }
+        values.push_back(weights > 0 ? weighted / weights : std::numeric_limits<double>::quiet_NaN());
+    }
+    return values;
+}
+
+std::vector<double> surfaceElevations(const Case& c, const FunctionObjectSettings& f, const Particles& s) {
+    const double l0 = c.particles.spacing;
+    const double radius = radiusOf(c, f);
+    const bool is3D = c.particles.dimensions == 3;
+    std::vector<double> values;
+    for (const Vector3& l : f.locations) {
+        std::vector<double> fluid, solid;  // heights of the particles in the column
+        for (std::size_t i = 0; i < s.size(); ++i) {
+            const double dx = s.x[i] - l[0], dy = is3D ? s.y[i] - l[1] : 0.0;
+            if (dx * dx + dy * dy > radius * radius) continue;
+            (s.type[i] == static_cast<int>(ParticleType::Fluid) ? fluid : solid).push_back(is3D ? s.z[i] : s.y[i]);
+        }
+        double elevation = 0;
+        if (!fluid.empty()) {
+            std::sort(fluid.begin(), fluid.end());
+            // The floor: the top of the walls under the lowest fluid particle, else the origin's level.
+            double floor = -std::numeric_limits<double>::infinity();
+            for (double h : solid)
+                if (h < fluid.front()) floor = std::max(floor, h + 0.5 * l0);
+            if (!std::isfinite(floor)) floor = 0;
+            if (fluid.front() - floor <= 2 * l0) {
+                std::size_t top = 0;
+                while (top + 1 < fluid.size() && fluid[top + 1] - fluid[top] <= 2 * l0) ++top;
+                elevation = fluid[top] + 0.5 * l0;
+            }
+        }
+        values.push_back(elevation);
+    }
+    return values;
+}
+
+std::vector<std::unique_ptr<FunctionObject>> makeFunctionObjects(const Case& c, double startTime) {
+    std::vector<std::unique_ptr<FunctionObject>> objects;
+    for (const auto& f : c.control.functions) {
+        if (f.type == "probes")
+            objects.push_back(std::make_unique<Probes>(c, f, startTime));
+        else
+            objects.push_back(std::make_unique<Elevation>(c, f, startTime));
+    }
+    return objects;
+}
+
+}  // namespace mps

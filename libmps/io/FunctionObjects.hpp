@@ -1,0 +1,31 @@
+#pragma once
+// Function objects run after every step and written under
+// postProcessing/<name>/<startTime>/ in the OpenFOAM-style probes format:
+//   probes     kernel-weighted mean pressure of fluid and wall particles near a point
+//   elevation  height of the continuous water column above a horizontal position
+
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <vector>
+
+#include "case/Case.hpp"
+#include "particles/Particles.hpp"
+
+namespace mps {
+
+class FunctionObject {
+public:
+    virtual ~FunctionObject() = default;
+    virtual void execute(double time, const Particles& particles) = 0;
+};
+
+// The sampled values, exposed for tests: one per location, nan (probes) or 0
+// (elevation) where dry.
+std::vector<double> probePressures(const Case& c, const FunctionObjectSettings& f, const Particles& particles);
+std::vector<double> surfaceElevations(const Case& c, const FunctionObjectSettings& f, const Particles& particles);
+
+// Opens postProcessing/<name>/<startTime>/<field> for each function object of the case.
+std::vector<std::unique_ptr<FunctionObject>> makeFunctionObjects(const Case& c, double startTime);
+
+}  // namespace mps

@@ -1,0 +1,116 @@
+#include "RestartState.hpp"
+
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <stdexcept>
+
+#include "io/AtomicFile.hpp"
+#include "io/TimeName.hpp"
+
+namespace mps {
+
+namespace {
+
+constexpr char magic[8] = {'c', 'l', 'M', 'P', 'S', 'r', 's', '1'};
+
+template <class T>
+void put(std::ostream& out, const T& value) {
+    out.write(reinterpret_cast<const char*>(&value), sizeof value);
+}
+template <class T>
+void putArray(std::ostream& out, const std::vector<T>& values) {
+    out.write(reinterpret_cast<const char*>(values.data()), static_cast<std::streamsize>(values.size() * sizeof(T)));
+}
+template <class T>
+void get(std::istream& in, T& value) {
+    in.read(reinterpret_cast<char*>(&value), sizeof value);
+}
+template <class T>
+void getArray(std::istream& in, std::vector<T>& values, std::size_t n) {
+    values.resize(n);
+    in.read(reinterpret_cast<char*>(values.data()), static_cast<std::streamsize>(n * sizeof(T)));
+}
+
+// Every array of the state, in file order.
+template <class Double, class Int>
+void forEachArray(Particles& p, Double onDouble, Int onInt) {
+    for (auto* a : {&p.x, &p.y, &p.z, &p.u, &p.v, &p.w, &p.p, &p.n, &p.homeX, &p.homeY, &p.homeZ}) onDouble(*a);
+    for (auto* a : {&p.surface, &p.type, &p.id, &p.motion}) onInt(*a);
+}
+
+}  // namespace
+
+std::filesystem::path writeRestart(const std::filesystem::path& caseDir, const RestartState& state) {
+    std::filesystem::create_directories(caseDir / "restart");
+    const std::filesystem::path path = caseDir / "restart" / (timeName(state.time) + ".state");
+    {
+        std::ofstream out(temporaryPath(path), std::ios::binary | std::ios::trunc);
+        out.write(magic, sizeof magic);
+        const std::int64_t n = static_cast<std::int64_t>(state.particles.size());
+        put(out, static_cast<std::int32_t>(state.particles.dimensions));
+        put(out, n);
+        put(out, state.time);
+        put(out, static_cast<std::int64_t>(state.step));
+        put(out, state.deltaT);
+        put(out, state.maxSpeed);
+        put(out, static_cast<std::int64_t>(state.nextFrame));
+        Particles& p = const_cast<Particles&>(state.particles);  // forEachArray only reads here
+        forEachArray(p, [&](std::vector<double>& a) { putArray(out, a); },
+                     [&](std::vector<std::int32_t>& a) { putArray(out, a); });
+        if (!out) throw std::runtime_error("cannot write restart state '" + path.string() + "'");
+    }
+    commitFile(path);
+    return path;
+}
+
+RestartState readRestart(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    char head[sizeof magic];
+    in.read(head, sizeof head);
+    if (!in || std::memcmp(head, magic, sizeof magic) != 0)
+        throw std::runtime_error("'" + file.string() + "' is not a clMPS restart state");
+    RestartState s;
+    std::int32_t dims;
+    std::int64_t n, step, frame;
+    get(in, dims);
+    get(in, n);
+    get(in, s.time);
+    get(in, step);
+    get(in, s.deltaT);
+    get(in, s.maxSpeed);
+    get(in, frame);
+    s.step = static_cast<long>(step);
+    s.nextFrame = static_cast<long>(frame);
+    s.particles.dimensions = dims;
+    const std::size_t count = static_cast<std::size_t>(n);
+    forEachArray(s.particles, [&](std::vector<double>& a) { getArray(in, a, count); },
+                 [&](std::vector<std::int32_t>& a) { getArray(in, a, count); });
+    if (!in) throw std::runtime_error("restart state '" + file.string() + "' is truncated");
+    return s;
+}
+
+std::optional<std::filesystem::path> latestRestart(const std::filesystem::path& caseDir) {
+    std::optional<std::filesystem::path> best;
+    double bestTime = -1e300;
+    if (!std::filesystem::is_directory(caseDir / "restart")) return best;
+    for (const auto& entry : std::filesystem::directory_iterator(caseDir / "restart")) {
+        if (entry.path().extension() != ".state") continue;
+        std::ifstream in(entry.path(), std::ios::binary);
+        char head[sizeof magic];
+        std::int32_t dims;
+        std::int64_t n;
+        double time;
+        in.read(head, sizeof head);
+        get(in, dims);
+        get(in, n);
+        get(in, time);
+        if (in && std::memcmp(head, magic, sizeof magic) == 0 && time > bestTime) {
+            bestTime = time;
+            best = entry.path();
+        }
+    }
+    return best;
+}
+
+}  // namespace mps

@@ -1,0 +1,54 @@
+#pragma once
+// What every backend does: hold the particle state and advance it one step.
+// The physics (libmps) drives a Backend without knowing which one it is.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "Vector3.hpp"
+#include "particles/Particles.hpp"
+
+namespace mps {
+
+// Case constants a step needs; numbers, not structure, so they can change
+// without a kernel rebuild.
+struct StepConstants {
+    int dimensions = 3;
+    Vector3 gravity{0, 0, -9.81};
+    Vector3 domainMin{}, domainMax{};
+};
+
+// Where each prescribed motion puts its particles at the end of a step:
+// offset d(t) - d(0) from their generated position, and velocity d'(t).
+struct MotionState {
+    Vector3 offset{};
+    Vector3 velocity{};
+};
+
+// What a step reports back: the one small read-back per step.
+struct StepReport {
+    double maxFluidSpeed = 0;  // for the Courant number
+    int badParticle = -1;      // index of a particle that is non-finite or left the domain
+};
+
+class Backend {
+public:
+    virtual ~Backend() = default;
+
+    // e.g. "cpu reference, double" or "OpenCL: NVIDIA H100 (NVIDIA CUDA), single".
+    virtual std::string description() const = 0;
+    virtual void setState(const Particles& particles) = 0;
+    // Fills position, velocity and pressure; type, id and home positions are unchanged.
+    virtual void getState(Particles& particles) = 0;
+
+    // Advances from t to t + dt; `motions` holds each motion's state at t + dt.
+    virtual StepReport advance(double dt, const std::vector<MotionState>& motions) = 0;
+
+    // A copy of the state kept on the backend, so a diverging run can write
+    // the last state that passed its checks.
+    virtual void keepGoodState() = 0;
+    virtual void restoreGoodState() = 0;
+};
+
+}  // namespace mps

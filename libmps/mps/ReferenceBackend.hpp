@@ -1,0 +1,25 @@
+#pragma once
+// The plain serial CPU path, in double precision: the reference every OpenCL
+// kernel is tested against.
+
+#include "mps/Backend.hpp"
+
+namespace mps {
+
+class ReferenceBackend : public Backend {
+public:
+    explicit ReferenceBackend(const StepConstants& constants) : constants_(constants) {}
+
+    std::string description() const override { return "cpu reference, double"; }
+    void setState(const Particles& particles) override { state_ = particles; }
+    void getState(Particles& particles) override;
+    StepReport advance(double dt, const std::vector<MotionState>& motions) override;
+    void keepGoodState() override { good_ = state_; }
+    void restoreGoodState() override { state_ = good_; }
+
+private:
+    StepConstants constants_;
+    Particles state_, good_;
+};
+
+}  // namespace mps

@@ -1,0 +1,241 @@
+#include "Simulation.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <optional>
+#include <regex>
+
+#include "io/FunctionObjects.hpp"
+#include "io/PhaseTimers.hpp"
+#include "io/PvdWriter.hpp"
+#include "io/RestartState.hpp"
+#include "io/VtuWriter.hpp"
+#include "mps/NumberDensity.hpp"
+#include "mps/TimeControl.hpp"
+#include "particles/ParticleGenerator.hpp"
+
+namespace mps {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* typeName(int type) {
+    static const char* names[] = {"fluid", "wall", "dummy"};
+    return type >= 0 && type <= 2 ? names[type] : "unknown";
+}
+
+std::vector<MotionState> motionStates(const Case& c, double t) {
+    std::vector<MotionState> states;
+    for (const auto& m : c.motions) {
+        Vector3 d = m.displacement(t), d0 = m.displacement(0);
+        states.push_back({{d[0] - d0[0], d[1] - d0[1], d[2] - d0[2]}, m.velocity(t)});
+    }
+    return states;
+}
+
+// Removes the output of an earlier run that a fresh start replaces.
+void clearEarlierOutput(const Case& c) {
+    const std::regex frame(c.name + "_[0-9]+\\.vtu");
+    if (fs::is_directory(c.dir / "VTK"))
+        for (const auto& e : fs::directory_iterator(c.dir / "VTK"))
+            if (std::regex_match(e.path().filename().string(), frame)) fs::remove(e.path());
+    fs::remove(c.dir / "VTK" / (c.name + ".pvd"));
+    fs::remove_all(c.dir / "restart");
+}
+
+class Run {
+public:
+    Run(const Case& c, const BackendFactory& makeBackend, std::ostream& log)
+        : case_(c), log_(log), pvd_(c.dir / "VTK" / (c.name + ".pvd")) {
+        checkSolverChoice();
+        start(makeBackend);
+    }
+
+    int loop();
+
+private:
+    void checkSolverChoice() const;
+    void start(const BackendFactory& makeBackend);
+    void write(double time);
+    void logStep(const StepReport& report);
+    void logProgress(bool last);
+    int diverged(const StepReport& report, double failedTime);
+
+    const Case& case_;
+    std::ostream& log_;
+    PhaseTimers timers_;
+    Particles particles_;  // host copy: fields are brought here for output
+    std::unique_ptr<Backend> backend_;
+    std::optional<TimeControl> clock_;
+    PvdWriter pvd_;
+    std::vector<std::unique_ptr<FunctionObject>> functions_;
+    long nextFrame_ = 0;
+    double lastWritten_ = -1e300;
+    double maxSpeed_ = 0;
+    double startTime_ = 0;
+    std::chrono::steady_clock::time_point wallStart_;
+    double nextProgress_ = 0;
+};
+
+void Run::checkSolverChoice() const {
+    if (case_.pressureSolver.solver != "direct") return;
+    if (case_.control.backend.type != "cpu")
+        throw InputError(case_.pressureSolver.where, "solver 'direct' (the SuiteSparse reference) runs on the cpu "
+                                                     "backend only; valid with opencl: BiCGSTAB CG");
+#ifndef MPS_WITH_SUITESPARSE
+    throw InputError(case_.pressureSolver.where,
+                     "solver 'direct' needs clMPS built with MPS_WITH_SUITESPARSE; valid here: BiCGSTAB CG");
+#endif
+}
+
+void Run::start(const BackendFactory& makeBackend) {
+    PhaseTimers::Scope scope(timers_, "set-up");
+    const ControlSettings& control = case_.control;
+    std::optional<RestartState> restart;
+    if (control.startFromLatest)
+        if (auto file = latestRestart(case_.dir)) {
+            restart = readRestart(*file);
+            log_ << "Restarting from " << file->string() << " at time " << restart->time << "\n";
+        }
+
+    const Particles generated = generateParticles(case_);
+    if (restart && (restart->particles.size() != generated.size() ||
+                    restart->particles.dimensions != generated.dimensions))
+        throw InputError("restart state has " + std::to_string(restart->particles.size()) +
+                         " particles but system/particleDict generates " + std::to_string(generated.size()) +
+                         ": the geometry changed since it was written");
+    particles_ = restart ? restart->particles : generated;
+
+    StepConstants constants;
+    constants.dimensions = case_.particles.dimensions;
+    constants.gravity = case_.physics.g;
+    simulationDomain(case_, generated, constants.domainMin, constants.domainMax);
+
+    log_ << "Case: " << case_.name << " (" << fs::absolute(case_.dir).lexically_normal().string() << ")\n"
+         << "Particles: " << particles_.count(ParticleType::Fluid) << " fluid, "
+         << particles_.count(ParticleType::Wall) << " wall, " << particles_.count(ParticleType::Dummy)
+         << " dummy (" << particles_.size() << " in all), " << constants.dimensions << "D, spacing "
+         << case_.particles.spacing << " m\n";
+    backend_ = makeBackend(constants, log_);  // device and kernel-build errors stop here, before any output
+    log_ << "Backend: " << backend_->description() << "\n"
+         << "Time step: deltaT " << control.deltaT << " s"
+         << (control.adjustTimeStep ? ", adjusted to maxCo " + std::to_string(control.maxCo) : std::string())
+         << "\nWrite: every " << control.writeInterval << (control.writeByRunTime ? " s" : " steps") << " to VTK/"
+         << case_.name << ".pvd (" << (control.binary ? "binary" : "ascii") << ")\n"
+         << "Note: the pressure step is not in this build yet; fluid moves under gravity alone\n\n";
+
+    if (restart) {
+        startTime_ = restart->time;
+        clock_.emplace(control, case_.particles.spacing, restart->time, restart->step, restart->deltaT);
+        maxSpeed_ = restart->maxSpeed;
+        nextFrame_ = restart->nextFrame;
+        pvd_.resumeAt(restart->time);
+        lastWritten_ = restart->time;
+    } else {
+        startTime_ = control.startTime;
+        clearEarlierOutput(case_);
+        clock_.emplace(control, case_.particles.spacing, control.startTime, 0, control.deltaT);
+    }
+    backend_->setState(particles_);
+    backend_->keepGoodState();
+    fs::create_directories(case_.dir / "VTK");
+    functions_ = makeFunctionObjects(case_, startTime_);
+    if (!restart) {
+        write(startTime_);
+        for (auto& f : functions_) f->execute(startTime_, particles_);
+    }
+}
+
+void Run::write(double time) {
+    PhaseTimers::Scope scope(timers_, "output");
+    evaluateNumberDensity(case_.schemes, case_.particles.spacing, particles_);
+    const std::string file = case_.name + "_" + std::to_string(nextFrame_++) + ".vtu";
+    writeVtu(case_.dir / "VTK" / file, particles_, case_.control.binary);
+    pvd_.add(time, file);
+    writeRestart(case_.dir, {time, clock_->step(), clock_->deltaT(), maxSpeed_, nextFrame_, particles_});
+    lastWritten_ = time;
+    log_ << "Writing frame " << file << " at time " << time << "\n";
+}
+
+void Run::logStep(const StepReport& report) {
+    log_ << "Time = " << clock_->time() << "\n\n"
+         << "deltaT = " << clock_->stepTaken() << "\n"
+         << "Co = " << clock_->courant() << "  (max fluid speed " << report.maxFluidSpeed << " m/s)\n\n";
+}
+
+void Run::logProgress(bool last) {
+    const double span = case_.control.endTime - startTime_;
+    const double done = span > 0 ? (clock_->time() - startTime_) / span : 1.0;
+    if (!last && done < nextProgress_) return;
+    nextProgress_ = std::floor(done * 20 + 1e-9) / 20 + 0.05;  // every 5 %
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart_).count();
+    const double eta = done > 0 ? elapsed * (1 - done) / done : 0;
+    log_ << "Progress " << std::fixed << std::setprecision(1) << std::setw(5) << 100 * done << " %  time "
+         << std::defaultfloat << std::setprecision(6) << clock_->time() << " s  step " << clock_->step()
+         << "  elapsed " << std::fixed << std::setprecision(1) << elapsed << " s  ETA " << eta << " s\n"
+         << std::defaultfloat << std::setprecision(6);
+}
+
+int Run::diverged(const StepReport& report, double failedTime) {
+    Particles failed = particles_;
+    backend_->getState(failed);
+    const int i = report.badParticle;
+    log_ << "\nError: the run diverged at time " << failedTime << " (step " << clock_->step() + 1 << "): "
+         << typeName(failed.type[i]) << " particle id " << failed.id[i] << " at (" << failed.x[i] << ' '
+         << failed.y[i] << ' ' << failed.z[i] << ") with velocity (" << failed.u[i] << ' ' << failed.v[i] << ' '
+         << failed.w[i] << ") is "
+         << (std::isfinite(failed.x[i] + failed.y[i] + failed.z[i] + failed.u[i] + failed.v[i] + failed.w[i])
+                 ? "outside the domain"
+                 : "not finite")
+         << "\n";
+    backend_->restoreGoodState();
+    backend_->getState(particles_);
+    if (clock_->time() > lastWritten_) write(clock_->time());
+    log_ << "The last good state (time " << clock_->time() << ") is written.\n";
+    timers_.print(log_);
+    return Diverged;
+}
+
+int Run::loop() {
+    wallStart_ = std::chrono::steady_clock::now();
+    log_ << "Starting time loop\n\n";
+    while (!clock_->finished()) {
+        const double dt = clock_->nextDeltaT(maxSpeed_);
+        StepReport report;
+        {
+            PhaseTimers::Scope scope(timers_, "step");
+            report = backend_->advance(dt, motionStates(case_, clock_->time() + dt));
+        }
+        if (report.badParticle >= 0) return diverged(report, clock_->time() + dt);
+        backend_->keepGoodState();
+        clock_->advance();
+        maxSpeed_ = report.maxFluidSpeed;
+        logStep(report);
+        if (!functions_.empty() || clock_->isWriteTime()) {
+            PhaseTimers::Scope scope(timers_, "download");
+            backend_->getState(particles_);
+        }
+        if (!functions_.empty()) {
+            PhaseTimers::Scope scope(timers_, "function objects");
+            for (auto& f : functions_) f->execute(clock_->time(), particles_);
+        }
+        if (clock_->isWriteTime()) write(clock_->time());
+        logProgress(clock_->finished());
+    }
+    log_ << "\n";
+    timers_.print(log_);
+    log_ << "End\n";
+    return Success;
+}
+
+}  // namespace
+
+int runSimulation(const Case& c, const BackendFactory& makeBackend, std::ostream& log) {
+    Run run(c, makeBackend, log);
+    return run.loop();
+}
+
+}  // namespace mps

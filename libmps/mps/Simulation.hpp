@@ -1,0 +1,23 @@
+#pragma once
+// The time loop: set-up (fresh or restart), steps on a Backend, output and
+// function objects, the divergence stop and the log.
+
+#include <functional>
+#include <memory>
+#include <ostream>
+
+#include "case/Case.hpp"
+#include "mps/Backend.hpp"
+
+namespace mps {
+
+using BackendFactory = std::function<std::unique_ptr<Backend>(const StepConstants&, std::ostream& log)>;
+
+enum ExitStatus : int { Success = 0, InputFailure = 1, Diverged = 2 };
+
+// Runs the case to its end time. Input problems throw InputError before
+// anything is written; a diverging run writes its last good state, reports
+// the particle that failed and returns Diverged.
+int runSimulation(const Case& c, const BackendFactory& makeBackend, std::ostream& log);
+
+}  // namespace mps

@@ -1,0 +1,66 @@
+#include "TimeControl.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mps {
+
+namespace {
+// As in OpenFOAM-style solvers: an adjusted step grows by at most 20 % a step.
+constexpr double maxGrowth = 1.2;
+// Times closer than this fraction of a step are the same time.
+constexpr double timeTolerance = 1e-9;
+}  // namespace
+
+TimeControl::TimeControl(const ControlSettings& control, double spacing, double time, long step, double deltaT)
+    : control_(control), spacing_(spacing), time_(time), step_(step), deltaT_(deltaT) {}
+
+bool TimeControl::finished() const { return time_ >= control_.endTime - timeTolerance * deltaT_; }
+
+double TimeControl::nextWriteTime() const {
+    const double interval = control_.writeInterval;
+    const double k = std::floor((time_ - control_.startTime) / interval + timeTolerance);
+    return control_.startTime + (k + 1) * interval;
+}
+
+double TimeControl::nextDeltaT(double maxSpeed) {
+    if (control_.adjustTimeStep) {
+        // The first step of a fresh run starts from deltaT; later ones may grow.
+        double dt = std::min(step_ == 0 ? deltaT_ : deltaT_ * maxGrowth, control_.maxDeltaT);
+        if (maxSpeed > 0) dt = std::min(dt, control_.maxCo * spacing_ / maxSpeed);
+        deltaT_ = dt;
+    }
+    double dt = deltaT_;
+    landsOnWrite_ = false;
+    if (control_.writeByRunTime && control_.adjustTimeStep) {
+        // Spread the steps up to the next write time evenly so that one lands on it.
+        const double toWrite = nextWriteTime() - time_;
+        if (toWrite < dt * (1 + timeTolerance)) {
+            dt = toWrite;
+            landsOnWrite_ = true;
+        } else if (toWrite < 2 * dt) {
+            dt = 0.5 * toWrite;
+        }
+    }
+    const double toEnd = control_.endTime - time_;
+    if (toEnd < dt * (1 + timeTolerance)) dt = toEnd;
+    stepTaken_ = dt;
+    courant_ = maxSpeed * dt / spacing_;
+    return dt;
+}
+
+void TimeControl::advance() {
+    const double before = time_;
+    const double writeAt = nextWriteTime();
+    time_ = landsOnWrite_ ? writeAt : time_ + stepTaken_;
+    if (std::fabs(time_ - control_.endTime) <= timeTolerance * stepTaken_) time_ = control_.endTime;
+    ++step_;
+    if (control_.writeByRunTime)
+        writeNow_ = landsOnWrite_ || (before < writeAt - timeTolerance * stepTaken_ &&
+                                      time_ >= writeAt - timeTolerance * stepTaken_);
+    else
+        writeNow_ = step_ % static_cast<long>(control_.writeInterval) == 0;
+    writeNow_ = writeNow_ || finished();
+}
+
+}  // namespace mps

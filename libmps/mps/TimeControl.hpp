@@ -1,0 +1,45 @@
+#pragma once
+// The time loop's clock: the next time step (fixed, or limited by maxCo and
+// maxDeltaT), landing exactly on write times and on the end time.
+
+#include "case/ControlDict.hpp"
+
+namespace mps {
+
+class TimeControl {
+public:
+    // `spacing` is l0 of the Courant number u dt / l0; `time`, `step` and
+    // `deltaT` are where the run starts (a restart passes the saved ones).
+    TimeControl(const ControlSettings& control, double spacing, double time, long step, double deltaT);
+
+    bool finished() const;
+    // The step to take from the current time, given the fastest fluid speed.
+    double nextDeltaT(double maxSpeed);
+    // Moves the clock by the step nextDeltaT returned.
+    void advance();
+    // Whether the state reached by the last advance() is to be written.
+    bool isWriteTime() const { return writeNow_; }
+
+    double time() const { return time_; }
+    long step() const { return step_; }
+    double deltaT() const { return deltaT_; }
+    // The step the last advance() took (deltaT, or shorter to land on a time).
+    double stepTaken() const { return stepTaken_; }
+    // Co = u dt / l0 of the last step.
+    double courant() const { return courant_; }
+
+private:
+    double nextWriteTime() const;
+
+    ControlSettings control_;
+    double spacing_;
+    double time_;
+    long step_;
+    double deltaT_;          // the step size the controller carries on with
+    double stepTaken_ = 0;   // the step nextDeltaT returned (shortened to hit a time)
+    bool landsOnWrite_ = false;
+    bool writeNow_ = false;
+    double courant_ = 0;
+};
+
+}  // namespace mps

@@ -1,0 +1,13 @@
+# Writes OUT, a C++ file holding each of SOURCES (relative to BASE) as a raw string.
+string(REPLACE "|" ";" SOURCES "${SOURCES}")
+set(body "#include \"KernelSources.hpp\"\n#include <map>\n#include <stdexcept>\nnamespace mps {\n")
+string(APPEND body "const std::string& kernelSource(const std::string& name) {\n")
+string(APPEND body "    static const std::map<std::string, std::string> sources = {\n")
+foreach(src IN LISTS SOURCES)
+  file(READ "${BASE}/${src}" text)
+  string(APPEND body "        {\"${src}\", R\"clmps(${text})clmps\"},\n")
+endforeach()
+string(APPEND body "    };\n    auto it = sources.find(name);\n")
+string(APPEND body "    if (it == sources.end()) throw std::runtime_error(\"no embedded kernel source '\" + name + \"'\");\n")
+string(APPEND body "    return it->second;\n}\n}  // namespace mps\n")
+file(WRITE "${OUT}" "${body}")

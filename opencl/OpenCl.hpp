@@ -1,0 +1,27 @@
+#pragma once
+// The OpenCL backend as the rest of clMPS sees it: no OpenCL type leaks out.
+
+#include <memory>
+#include <ostream>
+#include <string>
+
+#include "case/ControlDict.hpp"
+#include "mps/Backend.hpp"
+
+namespace mps {
+
+// Structure of the case that selects kernel code (-D defines).
+struct KernelFeatures {
+    bool motion = false;
+};
+
+// Lists every OpenCL platform and device, numbered as `device N` counts them.
+void listOpenClDevices(std::ostream& out);
+
+// Picks the device from `settings` (platform substring, device index or
+// auto: the first GPU, else the first device) and builds the kernels.
+// Throws std::runtime_error with the build log on failure.
+std::unique_ptr<Backend> makeOpenClBackend(const BackendSettings& settings, const StepConstants& constants,
+                                           const KernelFeatures& features, std::ostream& log);
+
+}  // namespace mps

@@ -1,0 +1,50 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(mps_test_support support/TestCase.cpp)
+target_include_directories(mps_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(mps_test_support PUBLIC mps GTest::gtest)
+target_compile_definitions(mps_test_support PUBLIC
+  MPS_SOLVER_PATH="$<TARGET_FILE:mpsSolver>"
+  MPS_TUTORIALS_DIR="${PROJECT_SOURCE_DIR}/tutorials"
+  MPS_VALIDATION_DIR="${PROJECT_SOURCE_DIR}/../shared/validation")
+
+# One test binary per label; each test case is its own CTest test.
+function(mps_test name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE mps_test_support mps_solver_app GTest::gtest_main)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+mps_test(unit_tests unit
+  unit/DictionaryTest.cpp
+  unit/CaseTest.cpp
+  unit/ParticleGeneratorTest.cpp
+  unit/TimeControlTest.cpp
+  unit/NumberDensityTest.cpp
+  unit/ArgumentsTest.cpp)
+
+mps_test(io_tests io
+  io/VtuTest.cpp
+  io/FunctionObjectsTest.cpp
+  io/RunOutputTest.cpp
+  io/SolverCommandTest.cpp)
+add_dependencies(io_tests mpsSolver)
+if(MPS_WITH_VTK)
+  target_link_libraries(io_tests PRIVATE VTK::IOXML VTK::CommonCore VTK::CommonDataModel)
+endif()
+
+if(MPS_WITH_OPENCL)
+  mps_test(opencl_tests opencl opencl/OpenClBackendTest.cpp)
+  target_link_libraries(opencl_tests PRIVATE mps_opencl)
+endif()
+
+# Every tutorial, briefly, on the default device (OpenFOAM-style Alltest).
+foreach(tutorial damBreak2D hydrostaticTank2D)
+  add_test(NAME tutorial.${tutorial}
+           COMMAND ${CMAKE_COMMAND} -DSOLVER=$<TARGET_FILE:mpsSolver>
+                   -DSOURCE=${PROJECT_SOURCE_DIR}/tutorials/${tutorial}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/tutorials/${tutorial}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/RunTutorial.cmake)
+  set_tests_properties(tutorial.${tutorial} PROPERTIES LABELS tutorial)
+endforeach()

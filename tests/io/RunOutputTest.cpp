@@ -1,0 +1,131 @@
+// Whole runs on the cpu reference: the .pvd series, exact restart, and the
+// divergence stop.
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+
+#include "TestCase.hpp"
+#include "io/RestartState.hpp"
+#include "mps/ReferenceBackend.hpp"
+#include "mps/Simulation.hpp"
+
+using namespace mps;
+
+namespace {
+
+int run(const std::filesystem::path& dir, std::string* log = nullptr) {
+    Case c = readCase(dir);
+    std::ostringstream out;
+    int status = runSimulation(
+        c, [](const StepConstants& k, std::ostream&) { return std::make_unique<ReferenceBackend>(k); }, out);
+    if (log) *log = out.str();
+    return status;
+}
+
+std::vector<std::pair<double, std::string>> pvdFrames(const std::filesystem::path& pvd) {
+    std::vector<std::pair<double, std::string>> frames;
+    const std::string text = test::readText(pvd);
+    const std::regex dataset(R"re(<DataSet timestep="([^"]+)" group="" part="0" file="([^"]+)"/>)re");
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), dataset); it != std::sregex_iterator(); ++it)
+        frames.emplace_back(std::stod((*it)[1]), (*it)[2]);
+    return frames;
+}
+
+std::map<std::string, std::string> adjustableCase(double endTime) {
+    auto files = test::smallCase2D();
+    files["system/controlDict"] = "startFrom latestTime;\nendTime " + std::to_string(endTime) +
+                                  ";\ndeltaT 1e-4;\nadjustTimeStep yes;\nmaxCo 0.05;\n"
+                                  "writeControl runTime;\nwriteInterval 0.004;\nbackend { type cpu; }\n"
+                                  "functions { pr { type probes; fields (p); probeLocations ((0.05 0.02 0)); } }\n";
+    return files;
+}
+
+}  // namespace
+
+TEST(RunOutput, PvdListsEveryFrameWithItsTime) {
+    auto dir = test::writeCase("run-pvd", test::smallCase2D());
+    std::string log;
+    ASSERT_EQ(run(dir, &log), Success) << log;
+    auto frames = pvdFrames(dir / "VTK/run-pvd.pvd");
+    ASSERT_EQ(frames.size(), 3u);  // the initial state, step 5 and the end time (step 10)
+    EXPECT_EQ(frames[0], std::make_pair(0.0, std::string("run-pvd_0.vtu")));
+    EXPECT_NEAR(frames[1].first, 0.005, 1e-15);
+    EXPECT_EQ(frames[1].second, "run-pvd_1.vtu");
+    EXPECT_EQ(frames[2].first, 0.01);
+    for (const auto& f : frames) EXPECT_TRUE(std::filesystem::exists(dir / "VTK" / f.second));
+    EXPECT_FALSE(std::filesystem::exists(dir / "VTK/run-pvd.pvd.tmp"));
+    EXPECT_NE(log.find("Time per phase:"), std::string::npos);
+    EXPECT_NE(log.find("Progress 100.0 %"), std::string::npos);
+    EXPECT_NE(log.find("deltaT = 0.001"), std::string::npos);
+    EXPECT_NE(log.find("End\n"), std::string::npos);
+}
+
+TEST(RunOutput, GravityStepMatchesFreeFall) {
+    auto dir = test::writeCase("run-free-fall", test::smallCase2D());
+    ASSERT_EQ(run(dir), Success);
+    RestartState end = readRestart(*latestRestart(dir));
+    ASSERT_EQ(end.time, 0.01);
+    // Symplectic Euler over 10 steps of 1 ms: v = -g t, y = y0 - g dt^2 (1 + ... + 10).
+    const double drop = 9.81 * 1e-6 * 55;
+    for (std::size_t i = 0; i < end.particles.size(); ++i) {
+        if (end.particles.type[i] != 0) {
+            EXPECT_EQ(end.particles.y[i], end.particles.homeY[i]);
+            continue;
+        }
+        EXPECT_NEAR(end.particles.v[i], -9.81 * 0.01, 1e-14);
+        EXPECT_NEAR(end.particles.y[i], end.particles.homeY[i] - drop, 1e-14);
+    }
+}
+
+TEST(RunOutput, RestartContinuesExactlyWhereTheFirstRunStopped) {
+    auto whole = test::writeCase("restart-whole", adjustableCase(0.012));
+    ASSERT_EQ(run(whole), Success);
+    auto split = test::writeCase("restart-split", adjustableCase(0.008));
+    ASSERT_EQ(run(split), Success);
+    std::ofstream(split / "system/controlDict", std::ios::trunc) << adjustableCase(0.012)["system/controlDict"];
+    std::string log;
+    ASSERT_EQ(run(split, &log), Success);
+    EXPECT_NE(log.find("Restarting from"), std::string::npos);
+
+    RestartState a = readRestart(*latestRestart(whole)), b = readRestart(*latestRestart(split));
+    EXPECT_EQ(a.time, b.time);
+    EXPECT_EQ(a.step, b.step);
+    EXPECT_EQ(a.deltaT, b.deltaT);
+    ASSERT_EQ(a.particles.size(), b.particles.size());
+    for (std::size_t i = 0; i < a.particles.size(); ++i) {  // bit for bit
+        ASSERT_EQ(a.particles.x[i], b.particles.x[i]);
+        ASSERT_EQ(a.particles.y[i], b.particles.y[i]);
+        ASSERT_EQ(a.particles.v[i], b.particles.v[i]);
+    }
+    // The series goes on: the same frames, in the same files, with the same times.
+    EXPECT_EQ(pvdFrames(whole / "VTK/restart-whole.pvd").size(), pvdFrames(split / "VTK/restart-split.pvd").size());
+    auto fa = pvdFrames(whole / "VTK/restart-whole.pvd"), fb = pvdFrames(split / "VTK/restart-split.pvd");
+    for (std::size_t k = 0; k < fa.size(); ++k) EXPECT_EQ(fa[k].first, fb[k].first);
+    // The probe file of the second part starts at the restart time.
+    EXPECT_TRUE(std::filesystem::exists(split / "postProcessing/pr/0.008/p"));
+}
+
+TEST(RunOutput, DivergingRunWritesItsLastGoodStateAndFails) {
+    auto files = test::smallCase2D();
+    files["system/controlDict"] = "endTime 0.2;\ndeltaT 0.001;\nwriteControl timeStep;\nwriteInterval 1000;\n"
+                                  "backend { type cpu; }\n";
+    files["system/particleDict"] =
+        "dimensions 2;\nspacing 0.01;\nregions { water { type fluid; shape box; min (0 0); max (0.1 0.05); } }\n"
+        "domain { min (-0.1 -0.01); max (0.2 0.2); }\n";
+    auto dir = test::writeCase("run-diverge", files);
+    std::string log;
+    ASSERT_EQ(run(dir, &log), Diverged);
+    EXPECT_NE(log.find("Error: the run diverged at time"), std::string::npos) << log;
+    EXPECT_NE(log.find("is outside the domain"), std::string::npos);
+    auto frames = pvdFrames(dir / "VTK/run-diverge.pvd");
+    ASSERT_EQ(frames.size(), 2u);  // the initial state and the last good one
+    RestartState last = readRestart(*latestRestart(dir));
+    EXPECT_EQ(last.time, frames[1].first);
+    // Free fall from y = 0.005 leaves y >= -0.01 after sqrt(2 * 0.015 / g) = 0.055 s.
+    EXPECT_NEAR(last.time, 0.055, 0.002);
+    for (double y : last.particles.y) EXPECT_GE(y, -0.01);
+}

@@ -1,0 +1,99 @@
+// mpsSolver as a user runs it: bad input exits non-zero, names the file and
+// line, and leaves nothing behind.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+
+#include "TestCase.hpp"
+
+namespace {
+
+struct Result {
+    int status;
+    std::string output;  // stdout and stderr
+};
+
+Result solver(const std::string& args) {
+    const std::string command = std::string(MPS_SOLVER_PATH) + " " + args + " 2>&1";
+    Result r{-1, {}};
+    FILE* pipe = popen(command.c_str(), "r");
+    if (!pipe) return r;
+    char buffer[4096];
+    while (std::size_t n = fread(buffer, 1, sizeof buffer, pipe)) r.output.append(buffer, n);
+    int raw = pclose(pipe);
+    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    return r;
+}
+
+void expectNothingWritten(const std::filesystem::path& dir) {
+    EXPECT_FALSE(std::filesystem::exists(dir / "VTK"));
+    EXPECT_FALSE(std::filesystem::exists(dir / "postProcessing"));
+    EXPECT_FALSE(std::filesystem::exists(dir / "restart"));
+}
+
+}  // namespace
+
+TEST(SolverCommand, SyntaxErrorNamesFileAndLineAndWritesNothing) {
+    auto files = mps::test::smallCase2D();
+    files["system/controlDict"] =
+        "FoamFile { version 2.0; format ascii; class dictionary; object controlDict; }\n"
+        "startTime 0;\nendTime 0.01;\ndeltaT 0.001\nwriteInterval 5;\n"
+        "functions { pr { type probes; fields (p); probeLocations ((0 0 0)); } }\n";
+    auto dir = mps::test::writeCase("cli-syntax", files);
+    Result r = solver("-case " + dir.string());
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.output.find("Error: " + (dir / "system/controlDict").string() +
+                            ":4: keyword 'deltaT' expects a number, got '0.001 writeInterval 5' "
+                            "(is a ';' missing at the end of line 4?)"),
+              std::string::npos)
+        << r.output;
+    expectNothingWritten(dir);
+}
+
+TEST(SolverCommand, UnknownKeywordListsTheValidOnes) {
+    auto files = mps::test::smallCase2D();
+    files["system/mpsSchemes"] = "kernel improved;\nradii { numberDensity 2.1; gradiant 2.1; }\n";
+    auto dir = mps::test::writeCase("cli-unknown-key", files);
+    Result r = solver("-case " + dir.string());
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.output.find("system/mpsSchemes:2: unknown keyword 'gradiant' in dictionary 'radii'; valid: "
+                            "numberDensity gradient laplacian"),
+              std::string::npos)
+        << r.output;
+    expectNothingWritten(dir);
+}
+
+TEST(SolverCommand, DirectSolverNeedsTheCpuBackend) {
+    auto files = mps::test::smallCase2D();
+    files["system/mpsSolution"] = "solvers { p { solver direct; } }\n";
+    auto dir = mps::test::writeCase("cli-direct-opencl", files);
+    Result r = solver("-case " + dir.string() + " -backend opencl");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.output.find("system/mpsSolution:1: solver 'direct' (the SuiteSparse reference) runs on the cpu "
+                            "backend only"),
+              std::string::npos)
+        << r.output;
+    expectNothingWritten(dir);
+}
+
+TEST(SolverCommand, MissingCaseAndBadFlags) {
+    Result r = solver("-case /nonexistent/case");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.output.find("case folder '/nonexistent/case' does not exist"), std::string::npos) << r.output;
+    r = solver("-case . -precision half");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.output.find("unknown value 'half' for -precision; valid: single double"), std::string::npos);
+}
+
+TEST(SolverCommand, HelpAndCpuRun) {
+    Result r = solver("-help");
+    EXPECT_EQ(r.status, 0);
+    EXPECT_NE(r.output.find("Usage: mpsSolver"), std::string::npos);
+    auto dir = mps::test::writeCase("cli-cpu-run", mps::test::smallCase2D());
+    r = solver("-case " + dir.string() + " -backend cpu -endTime 0.002");
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("Backend: cpu reference, double"), std::string::npos);
+    EXPECT_TRUE(std::filesystem::exists(dir / "VTK/cli-cpu-run.pvd"));
+}

@@ -1,0 +1,114 @@
+// The OpenCL backend against the cpu reference, on every device present (in
+// CI: PoCL's CPU device), in double and single precision.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "OpenCl.hpp"
+#include "TestCase.hpp"
+#include "mps/ReferenceBackend.hpp"
+#include "particles/ParticleGenerator.hpp"
+
+using namespace mps;
+
+namespace {
+
+struct MovingTank {
+    Case c;
+    Particles particles;
+    StepConstants constants;
+    MovingTank() {
+        auto files = test::smallCase2D();
+        files["constant/dynamicMotionDict"] =
+            "shake { type oscillatingLinear; amplitude (0.01 0.002 0); omega 4.49; phase -1.5707963; }\n";
+        files["system/particleDict"] =
+            "dimensions 2;\nspacing 0.01;\nregions {\n water { type fluid; shape box; min (0 0); max (0.1 0.05); }\n"
+            " tank { type wall; shape container; min (0 0); max (0.1 0.1); motion shake; }\n}\n";
+        c = readCase(test::writeCase("opencl-moving-tank", files));
+        particles = generateParticles(c);
+        for (std::size_t i = 0; i < particles.size(); ++i) particles.u[i] = 0.1 * std::sin(double(i));
+        constants.dimensions = 2;
+        constants.gravity = c.physics.g;
+        simulationDomain(c, particles, constants.domainMin, constants.domainMax);
+    }
+    std::vector<MotionState> motionAt(double t) const {
+        auto d = c.motions[0].displacement(t), d0 = c.motions[0].displacement(0);
+        return {{{d[0] - d0[0], d[1] - d0[1], 0}, c.motions[0].velocity(t)}};
+    }
+};
+
+// Runs `steps` steps of 1 ms on `backend`; returns the last report.
+StepReport runSteps(Backend& backend, const MovingTank& tank, int steps) {
+    StepReport report;
+    for (int k = 1; k <= steps; ++k) report = backend.advance(1e-3, tank.motionAt(k * 1e-3));
+    return report;
+}
+
+void compareWithReference(const std::string& precision, double tolerance) {
+    MovingTank tank;
+    ReferenceBackend reference(tank.constants);
+    reference.setState(tank.particles);
+    StepReport expected = runSteps(reference, tank, 50);
+    Particles want = tank.particles, got = tank.particles;
+    reference.getState(want);
+
+    BackendSettings settings;
+    settings.precision = precision;
+    std::ostringstream log;
+    auto opencl = makeOpenClBackend(settings, tank.constants, {true}, log);
+    opencl->setState(tank.particles);
+    StepReport report = runSteps(*opencl, tank, 50);
+    opencl->getState(got);
+
+    EXPECT_NEAR(report.maxFluidSpeed, expected.maxFluidSpeed, tolerance * expected.maxFluidSpeed);
+    EXPECT_EQ(report.badParticle, -1);
+    double worst = 0;
+    for (std::size_t i = 0; i < want.size(); ++i)
+        for (auto [a, b] : {std::pair{want.x[i], got.x[i]}, {want.y[i], got.y[i]}, {want.u[i], got.u[i]},
+                            {want.v[i], got.v[i]}})
+            worst = std::max(worst, std::fabs(a - b) / (std::fabs(a) + 1e-3));
+    EXPECT_LT(worst, tolerance) << opencl->description();
+}
+
+}  // namespace
+
+TEST(OpenClBackend, ListsDevices) {
+    std::ostringstream out;
+    listOpenClDevices(out);
+    EXPECT_NE(out.str().find("device 0:"), std::string::npos) << out.str();
+}
+
+TEST(OpenClBackend, DoubleMatchesTheReference) { compareWithReference("double", 1e-12); }
+
+TEST(OpenClBackend, SingleMatchesTheReference) { compareWithReference("single", 1e-5); }
+
+TEST(OpenClBackend, FlagsTheFirstParticleThatLeavesTheDomain) {
+    MovingTank tank;
+    tank.particles.y[7] = tank.constants.domainMin[1] + 1e-6;  // falls out on the first step
+    tank.particles.y[3] = tank.constants.domainMin[1] + 1e-6;
+    BackendSettings settings;
+    std::ostringstream log;
+    auto opencl = makeOpenClBackend(settings, tank.constants, {true}, log);
+    opencl->setState(tank.particles);
+    opencl->keepGoodState();
+    EXPECT_EQ(opencl->advance(1e-3, tank.motionAt(1e-3)).badParticle, 3);
+    opencl->restoreGoodState();
+    Particles back = tank.particles;
+    opencl->getState(back);
+    EXPECT_EQ(back.y[7], tank.particles.y[7]);
+}
+
+TEST(OpenClBackend, UnknownDeviceIsAClearError) {
+    MovingTank tank;
+    BackendSettings settings;
+    settings.device = 99;
+    std::ostringstream log;
+    try {
+        makeOpenClBackend(settings, tank.constants, {true}, log);
+        FAIL();
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("unknown OpenCL device 99; valid: 0"), std::string::npos) << e.what();
+    }
+}

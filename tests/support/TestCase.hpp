@@ -1,0 +1,22 @@
+#pragma once
+// Test cases written from the contract into a fresh temporary folder.
+
+#include <filesystem>
+#include <map>
+#include <string>
+
+namespace mps::test {
+
+// A small 2D case (a water box in a container) whose files can be replaced.
+std::map<std::string, std::string> smallCase2D();
+
+// Writes `files` (relative path -> text) under a new empty folder named
+// `name` in the test temporary directory, and returns the folder.
+std::filesystem::path writeCase(const std::string& name, const std::map<std::string, std::string>& files);
+
+// A fresh empty folder for one test.
+std::filesystem::path freshDir(const std::string& name);
+
+std::string readText(const std::filesystem::path& file);
+
+}  // namespace mps::test

@@ -1,0 +1,157 @@
+// Reading whole cases: defaults, overrides and the errors a user sees.
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+
+#include "TestCase.hpp"
+#include "case/Case.hpp"
+
+using namespace mps;
+
+namespace {
+
+std::string caseError(std::map<std::string, std::string> files, const std::string& name) {
+    auto dir = test::writeCase(name, files);
+    try {
+        readCase(dir);
+    } catch (const InputError& e) {
+        std::string message = e.what();
+        const std::string prefix = dir.string() + "/";
+        return message.rfind(prefix, 0) == 0 ? message.substr(prefix.size()) : message;
+    }
+    return "no error";
+}
+
+}  // namespace
+
+TEST(Case, ReadsTheSmallCase) {
+    Case c = readCase(test::writeCase("case-small", test::smallCase2D()));
+    EXPECT_EQ(c.name, "case-small");
+    EXPECT_EQ(c.control.endTime, 0.01);
+    EXPECT_EQ(c.control.backend.type, "cpu");
+    EXPECT_FALSE(c.control.writeByRunTime);
+    EXPECT_EQ(c.schemes.kernel, "improved");
+    EXPECT_EQ(c.schemes.radiusLaplacian, 3.1);  // the contract's default
+    EXPECT_EQ(c.pressureSolver.solver, "BiCGSTAB");
+    EXPECT_EQ(c.particles.dimensions, 2);
+    ASSERT_EQ(c.particles.regions.size(), 2u);
+    EXPECT_TRUE(c.particles.regions[1].container);
+    EXPECT_EQ(c.physics.g, (Vector3{0, -9.81, 0}));
+    EXPECT_EQ(c.physics.rho, 1000);
+}
+
+TEST(Case, ReadsEveryContractKey) {
+    auto files = test::smallCase2D();
+    files["system/controlDict"] =
+        "startFrom latestTime; startTime 0; endTime 1; deltaT 1e-4; adjustTimeStep yes; maxCo 0.3;\n"
+        "maxDeltaT 1e-3; writeControl adjustableRunTime; writeInterval 0.1; writeFormat ascii;\n"
+        "backend { type opencl; device 1; platform \"Portable\"; precision single; }\n"
+        "functions {\n probe1 { type probes; fields (p); probeLocations ((0.05 0.01 0) (0.05 0.02 0)); radius 0.03; }\n"
+        " level { type elevation; locations ((0.05 0)); }\n}\n";
+    files["system/mpsSchemes"] =
+        "kernel original;\nradii { numberDensity 2.0; gradient 2.2; laplacian 3.5; }\n"
+        "pressureSource { type density; gamma 0.05; }\nsurfaceDetection { type numberDensity; beta 0.95; alpha 0.8; }\n"
+        "pressureGradient { type symmetric; }\ncollision { enabled no; distance 0.4; coefficient 0.3; }\n";
+    files["system/mpsSolution"] =
+        "solvers { p { solver CG; preconditioner none; tolerance 1e-6; relTol 0.01; maxIter 50; } }\n";
+    files["constant/transportProperties"] = "transportModel Newtonian;\nrho [1 -3 0 0 0 0 0] 998;\nnu [0 2 -1 0 0 0 0] 1e-5;\n";
+    files["constant/dynamicMotionDict"] =
+        "tankMotion { type oscillatingLinear; amplitude (0.0575 0 0); omega 4.49; phase -1.5707963; }\n";
+    files["system/particleDict"] =
+        "dimensions 2; spacing 0.01;\nregions {\n water { type fluid; shape box; min (0 0 0); max (0.1 0.05 0); }\n"
+        " tank { type wall; shape container; min (0 0); max (0.1 0.1); wallLayers 1; dummyLayers 3; motion tankMotion; }\n"
+        " block { type wall; shape box; min (0.04 0); max (0.06 0.02); wallLayers 1; }\n}\n";
+    Case c = readCase(test::writeCase("case-every-key", files));
+    EXPECT_TRUE(c.control.startFromLatest);
+    EXPECT_TRUE(c.control.adjustTimeStep);
+    EXPECT_EQ(c.control.maxCo, 0.3);
+    EXPECT_EQ(c.control.maxDeltaT, 1e-3);
+    EXPECT_TRUE(c.control.writeByRunTime);
+    EXPECT_FALSE(c.control.binary);
+    EXPECT_EQ(c.control.backend.device, 1);
+    EXPECT_EQ(c.control.backend.platform, "Portable");
+    EXPECT_EQ(c.control.backend.precision, "single");
+    ASSERT_EQ(c.control.functions.size(), 2u);
+    EXPECT_EQ(c.control.functions[0].locations.size(), 2u);
+    EXPECT_EQ(c.control.functions[0].radius, 0.03);
+    EXPECT_EQ(c.control.functions[1].type, "elevation");
+    EXPECT_EQ(c.schemes.kernel, "original");
+    EXPECT_EQ(c.schemes.radiusGradient, 2.2);
+    EXPECT_EQ(c.schemes.pressureSource, "density");
+    EXPECT_EQ(c.schemes.gamma, 0.05);
+    EXPECT_EQ(c.schemes.surfaceDetection, "numberDensity");
+    EXPECT_EQ(c.schemes.pressureGradient, "symmetric");
+    EXPECT_FALSE(c.schemes.collision);
+    EXPECT_EQ(c.schemes.collisionCoefficient, 0.3);
+    EXPECT_EQ(c.pressureSolver.solver, "CG");
+    EXPECT_EQ(c.pressureSolver.maxIter, 50);
+    EXPECT_EQ(c.physics.rho, 998);
+    EXPECT_EQ(c.physics.nu, 1e-5);
+    ASSERT_EQ(c.motions.size(), 1u);
+    EXPECT_EQ(c.motionIndex(c.particles.regions[1]), 0);
+    EXPECT_EQ(c.particles.regions[1].dummyLayers, 3);
+    // d(t) = A sin(w t + phase): the seed's x = -A cos(w t).
+    EXPECT_NEAR(c.motions[0].displacement(0.3)[0], -0.0575 * std::cos(4.49 * 0.3), 1e-8);
+}
+
+TEST(CaseErrors, UnknownKeywordListsTheValidOnes) {
+    auto files = test::smallCase2D();
+    files["system/controlDict"] = "startTime 0;\nendTime 1;\ndeltaT 0.1;\nwriteIntervall 1;\n";
+    EXPECT_EQ(caseError(files, "case-unknown-key"),
+              "system/controlDict:4: unknown keyword 'writeIntervall' in this file; valid: application startFrom "
+              "startTime stopAt endTime deltaT adjustTimeStep maxCo maxDeltaT writeControl writeInterval "
+              "writeFormat backend functions");
+}
+
+TEST(CaseErrors, UnknownChoiceListsTheValidOnes) {
+    auto files = test::smallCase2D();
+    files["system/mpsSolution"] = "solvers\n{\n    p { solver BiCG; }\n}\n";
+    EXPECT_EQ(caseError(files, "case-bad-solver"),
+              "system/mpsSolution:3: unknown solver 'BiCG'; valid: BiCGSTAB CG direct");
+    files = test::smallCase2D();
+    files["system/mpsSchemes"] = "kernel improved;\nsurfaceDetection { type asymetry; }\n";
+    EXPECT_EQ(caseError(files, "case-bad-detection"),
+              "system/mpsSchemes:2: unknown type 'asymetry'; valid: numberDensity asymmetry");
+}
+
+TEST(CaseErrors, SyntaxErrorNamesFileAndLine) {
+    auto files = test::smallCase2D();
+    files["system/particleDict"] = "dimensions 2;\nspacing 0.01\nregions { }\n";
+    EXPECT_EQ(caseError(files, "case-syntax"), "system/particleDict:3: expected ';' in the value of 'spacing', got '{'");
+}
+
+TEST(CaseErrors, RegionProblems) {
+    auto files = test::smallCase2D();
+    files["system/particleDict"] =
+        "dimensions 3;\nspacing 0.01;\nregions {\n water { type fluid; shape box; min (0 0); max (1 1); }\n}\n";
+    EXPECT_EQ(caseError(files, "case-2d-vector-in-3d"), "system/particleDict:4: 'min' needs (x y z) in a 3D case");
+    files["system/particleDict"] =
+        "dimensions 2;\nspacing 0.01;\nregions {\n tank { type wall; shape container; min (0 0); max (1 1);\n"
+        "   motion shake; }\n}\n";
+    EXPECT_EQ(caseError(files, "case-unknown-motion"),
+              "system/particleDict:5: unknown motion 'shake' in region 'tank'; valid: (none: "
+              "constant/dynamicMotionDict defines none)");
+    files["system/particleDict"] =
+        "dimensions 2;\nspacing 0.01;\nregions {\n water { type fluid; shape container; min (0 0); max (1 1); }\n}\n";
+    EXPECT_EQ(caseError(files, "case-fluid-container"), "system/particleDict:4: unknown shape 'container'; valid: box");
+    files["system/particleDict"] =
+        "dimensions 2;\nspacing 0.01;\nregions {\n water { type fluid; shape box; min (0 0); max (1 1); wallLayers 2; }\n}\n";
+    EXPECT_EQ(caseError(files, "case-fluid-layers"),
+              "system/particleDict:4: unknown keyword 'wallLayers' in dictionary 'regions.water'; valid: type shape min "
+              "max");
+}
+
+TEST(CaseErrors, MissingFileAndValues) {
+    auto files = test::smallCase2D();
+    files.erase("constant/g");
+    EXPECT_EQ(caseError(files, "case-no-g"), "missing case file '" +
+                                                 (std::filesystem::temp_directory_path() /
+                                                  ("clmps-test-" + std::to_string(::getpid())) / "case-no-g/constant/g")
+                                                     .string() +
+                                                 "'");
+    files = test::smallCase2D();
+    files["system/controlDict"] = "endTime 1;\ndeltaT -0.1;\nwriteInterval 1;\n";
+    EXPECT_EQ(caseError(files, "case-negative-dt"), "system/controlDict:2: deltaT must be > 0");
+}

@@ -1,0 +1,80 @@
+// The clock: fixed and adjusted steps, write times and the end time.
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "mps/TimeControl.hpp"
+
+using mps::ControlSettings;
+using mps::TimeControl;
+
+namespace {
+
+// Runs the clock to the end at a constant speed; returns the write times.
+std::vector<double> writeTimes(const ControlSettings& c, double speed, std::vector<double>* steps = nullptr) {
+    TimeControl clock(c, 0.01, c.startTime, 0, c.deltaT);
+    std::vector<double> times;
+    while (!clock.finished()) {
+        double dt = clock.nextDeltaT(speed);
+        if (steps) steps->push_back(dt);
+        clock.advance();
+        if (clock.isWriteTime()) times.push_back(clock.time());
+    }
+    return times;
+}
+
+}  // namespace
+
+TEST(TimeControl, FixedStepWritesEveryNSteps) {
+    ControlSettings c;
+    c.endTime = 0.1;
+    c.deltaT = 0.01;
+    c.writeInterval = 3;
+    auto times = writeTimes(c, 0);
+    ASSERT_EQ(times.size(), 4u);  // steps 3, 6, 9 and the end (step 10)
+    EXPECT_NEAR(times[0], 0.03, 1e-12);
+    EXPECT_NEAR(times[2], 0.09, 1e-12);
+    EXPECT_EQ(times[3], 0.1);
+}
+
+TEST(TimeControl, AdjustedStepLandsOnWriteTimes) {
+    ControlSettings c;
+    c.endTime = 0.5;
+    c.deltaT = 0.003;
+    c.adjustTimeStep = true;
+    c.maxCo = 0.5;
+    c.writeByRunTime = true;
+    c.writeInterval = 0.1;
+    std::vector<double> steps;
+    auto times = writeTimes(c, 1.0, &steps);  // Co limit: 0.5 * 0.01 / 1 = 0.005
+    ASSERT_EQ(times.size(), 5u);
+    for (int k = 0; k < 5; ++k) EXPECT_DOUBLE_EQ(times[k], 0.1 * (k + 1));
+    EXPECT_EQ(times.back(), 0.5);
+    for (double dt : steps) EXPECT_LE(dt, 0.005 * (1 + 1e-12));
+    EXPECT_EQ(steps[0], 0.003);                 // the first step is deltaT
+    EXPECT_NEAR(steps[1], 0.003 * 1.2, 1e-15);  // then growth is limited to 20 % a step
+}
+
+TEST(TimeControl, MaxDeltaTCapsTheStep) {
+    ControlSettings c;
+    c.endTime = 0.01;
+    c.deltaT = 0.001;
+    c.adjustTimeStep = true;
+    c.maxDeltaT = 0.002;
+    c.writeInterval = 1000;
+    std::vector<double> steps;
+    writeTimes(c, 0.0, &steps);
+    for (double dt : steps) EXPECT_LE(dt, 0.002);
+    EXPECT_EQ(steps.back() <= 0.002, true);
+}
+
+TEST(TimeControl, CourantNumberOfTheStep) {
+    ControlSettings c;
+    c.endTime = 1;
+    c.deltaT = 0.001;
+    c.writeInterval = 10;
+    TimeControl clock(c, 0.01, 0, 0, c.deltaT);
+    clock.nextDeltaT(2.0);
+    EXPECT_DOUBLE_EQ(clock.courant(), 2.0 * 0.001 / 0.01);
+}
