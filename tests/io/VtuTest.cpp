@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "TestCase.hpp"
 #include "io/VtuWriter.hpp"
 
