@@ -12,6 +12,7 @@ add_library(mps
   particles/Particles.cpp
   particles/ParticleGenerator.cpp
   mps/CellList.cpp
+  mps/ParticleSampler.cpp
   mps/NumberDensity.cpp
   mps/ReferenceBackend.cpp
   mps/TimeControl.cpp

@@ -1,4 +1,4 @@
-set(KERNEL_SOURCES mps_common.h kernels/fp64.cl kernels/advance.cl)
+set(KERNEL_SOURCES mps_common.h kernels/fp64.cl kernels/advance.cl kernels/gather.cl)
 set(embedded ${CMAKE_CURRENT_BINARY_DIR}/KernelSources.cpp)
 string(REPLACE ";" "|" kernel_list "${KERNEL_SOURCES}")
 list(TRANSFORM KERNEL_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/ OUTPUT_VARIABLE kernel_paths)

@@ -31,10 +31,11 @@ public:
         if (features.motion) options << " -DHAS_MOTION";
         std::vector<std::string> sources;
         if (isDouble) sources.push_back("kernels/fp64.cl");
-        sources.insert(sources.end(), {"mps_common.h", "kernels/advance.cl"});
+        sources.insert(sources.end(), {"mps_common.h", "kernels/advance.cl", "kernels/gather.cl"});
         auto start = std::chrono::steady_clock::now();
-        program_ = buildProgram(context_, device_, "advance", sources, options.str());
+        program_ = buildProgram(context_, device_, "clMPS step", sources, options.str());
         advance_ = cl::Kernel(program_, "advanceParticles");
+        gather_ = cl::Kernel(program_, "gatherNear");
         buildSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         log << "Kernel build: " << buildSeconds_ << " s (" << options.str() << ")\n";
         description_ = "OpenCL: " + deviceName(device_) + " (" +
@@ -65,6 +66,7 @@ public:
             state_[k] = upload(*fields[k]);
             good_[k] = upload(*fields[k]);
         }
+        pressure_ = upload(particles.p);
         type_ = uploadInts(particles.type);
         if (features_.motion) {
             motion_ = uploadInts(particles.motion);
@@ -85,7 +87,65 @@ public:
             if (count_ > 0) queue_.enqueueReadBuffer(state_[k], CL_TRUE, 0, count_ * sizeof(Real), buffer.data());
             fields[k]->assign(buffer.begin(), buffer.end());
         }
-        particles.p = host_.p;  // no pressure on the device until the PPE lands
+        if (count_ > 0) queue_.enqueueReadBuffer(pressure_, CL_TRUE, 0, count_ * sizeof(Real), buffer.data());
+        particles.p.assign(buffer.begin(), buffer.end());
+    }
+
+    std::vector<std::vector<ParticleSample>> gather(const SampleQuery& query) override {
+        const std::size_t points = query.points.size();
+        std::vector<std::vector<ParticleSample>> found(points);
+        if (count_ == 0 || points == 0) return found;
+        std::vector<Real> xyz;
+        for (const auto& point : query.points)
+            for (double v : point) xyz.push_back(static_cast<Real>(v));
+        cl::Buffer pointBuffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, xyz.size() * sizeof(Real),
+                               xyz.data());
+        std::vector<cl_int> counts(points);
+        for (;;) {
+            if (slotIndex_.get() == nullptr || slotPoints_ < points) {
+                slotPoints_ = points;
+                slotCount_ = cl::Buffer(context_, CL_MEM_READ_WRITE, points * sizeof(cl_int));
+                slotIndex_ = cl::Buffer(context_, CL_MEM_READ_WRITE, points * slotCapacity_ * sizeof(cl_int));
+                slotData_ = cl::Buffer(context_, CL_MEM_READ_WRITE, 4 * points * slotCapacity_ * sizeof(Real));
+            }
+            queue_.enqueueFillBuffer(slotCount_, cl_int(0), 0, points * sizeof(cl_int));
+            cl_uint a = 0;
+            gather_.setArg(a++, static_cast<cl_int>(count_));
+            for (int k = 0; k < 3; ++k) gather_.setArg(a++, state_[k]);
+            gather_.setArg(a++, pressure_);
+            gather_.setArg(a++, type_);
+            gather_.setArg(a++, static_cast<cl_int>(points));
+            gather_.setArg(a++, pointBuffer);
+            gather_.setArg(a++, static_cast<Real>(query.radius * query.radius));
+            gather_.setArg(a++, static_cast<cl_int>(query.horizontal ? 1 : 0));
+            gather_.setArg(a++, static_cast<cl_int>(slotCapacity_));
+            gather_.setArg(a++, slotCount_);
+            gather_.setArg(a++, slotIndex_);
+            gather_.setArg(a++, slotData_);
+            queue_.enqueueNDRangeKernel(gather_, cl::NullRange, cl::NDRange(groups_ * workGroup_),
+                                        cl::NDRange(workGroup_));
+            queue_.enqueueReadBuffer(slotCount_, CL_TRUE, 0, points * sizeof(cl_int), counts.data());
+            const std::size_t most = static_cast<std::size_t>(*std::max_element(counts.begin(), counts.end()));
+            if (most <= slotCapacity_) break;
+            slotCapacity_ = 2 * most;  // too many for the slots: grow them and gather again
+            slotIndex_ = cl::Buffer();
+        }
+        std::vector<cl_int> indices(points * slotCapacity_);
+        std::vector<Real> data(4 * points * slotCapacity_);
+        queue_.enqueueReadBuffer(slotIndex_, CL_FALSE, 0, indices.size() * sizeof(cl_int), indices.data());
+        queue_.enqueueReadBuffer(slotData_, CL_TRUE, 0, data.size() * sizeof(Real), data.data());
+        for (std::size_t q = 0; q < points; ++q) {
+            for (int s = 0; s < counts[q]; ++s) {
+                const std::size_t k = q * slotCapacity_ + static_cast<std::size_t>(s);
+                const cl_int i = indices[k];
+                found[q].push_back({i, host_.type[static_cast<std::size_t>(i)], data[4 * k], data[4 * k + 1],
+                                    data[4 * k + 2], data[4 * k + 3]});
+            }
+            // Atomics left them in any order.
+            std::sort(found[q].begin(), found[q].end(),
+                      [](const ParticleSample& a, const ParticleSample& b) { return a.index < b.index; });
+        }
+        return found;
     }
 
     StepReport advance(double dt, const std::vector<MotionState>& motions) override {
@@ -148,13 +208,15 @@ private:
     cl::Context context_;
     cl::CommandQueue queue_;
     cl::Program program_;
-    cl::Kernel advance_;
+    cl::Kernel advance_, gather_;
     std::size_t workGroup_ = 256, count_ = 0, groups_ = 1;
     double buildSeconds_ = 0;
     std::string description_;
-    Particles host_;                  // arrays the device does not hold yet
+    Particles host_;                  // the state as set: its type array serves gather()
     cl::Buffer state_[6], good_[6];   // x y z u v w
-    cl::Buffer home_[3], type_, motion_, motionState_, groupSpeed_, groupBad_;
+    cl::Buffer pressure_, home_[3], type_, motion_, motionState_, groupSpeed_, groupBad_;
+    cl::Buffer slotCount_, slotIndex_, slotData_;  // gather(): per point, how many found, which, and their x y z p
+    std::size_t slotPoints_ = 0, slotCapacity_ = 1024;
     std::vector<Real> motionHost_;
 };
 

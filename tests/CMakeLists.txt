@@ -46,5 +46,17 @@ foreach(tutorial damBreak2D hydrostaticTank2D)
                    -DSOURCE=${PROJECT_SOURCE_DIR}/tutorials/${tutorial}
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/tutorials/${tutorial}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/RunTutorial.cmake)
-  set_tests_properties(tutorial.${tutorial} PROPERTIES LABELS tutorial)
+  set_tests_properties(tutorial.${tutorial} PROPERTIES LABELS tutorial FIXTURES_SETUP ${tutorial}_output)
 endforeach()
+
+# ParaView itself opens the result. Debian's paraview conflicts with
+# libvtk9-dev, so this runs only where pvbatch happens to be installed.
+find_program(PVBATCH pvbatch)
+find_program(XVFB_RUN xvfb-run)
+find_path(PARAVIEW_PYTHON paraview/simple.py PATHS /usr/lib/python3/dist-packages)  # python3-paraview
+if(PVBATCH AND XVFB_RUN AND PARAVIEW_PYTHON)
+  add_test(NAME paraview.opensDamBreak2D
+           COMMAND ${XVFB_RUN} -a ${PVBATCH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/ParaViewOpens.py
+                   ${CMAKE_CURRENT_BINARY_DIR}/tutorials/damBreak2D/VTK/damBreak2D.pvd)
+  set_tests_properties(paraview.opensDamBreak2D PROPERTIES LABELS io FIXTURES_REQUIRED damBreak2D_output)
+endif()

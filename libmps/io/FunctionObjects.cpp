@@ -29,7 +29,7 @@ public:
         std::filesystem::create_directories(dir);
         out_.open(dir / field, std::ios::trunc);
         if (!out_) throw std::runtime_error("cannot write '" + (dir / field).string() + "'");
-        out_ << std::setprecision(std::numeric_limits<double>::max_digits10 - 2);
+        out_ << std::setprecision(12);
         for (std::size_t i = 0; i < f.locations.size(); ++i) {
             const Vector3& l = f.locations[i];
             out_ << "# Probe " << i << " (" << l[0] << ' ' << l[1] << ' ' << l[2] << ")\n";
@@ -41,8 +41,9 @@ public:
 
 protected:
     void writeRow(double time, const std::vector<double>& values) {
-        out_ << std::setw(width) << time;
-        for (double v : values) out_ << std::setw(width) << v;
+        // A space before every column keeps long numbers apart.
+        out_ << ' ' << std::setw(width - 1) << time;
+        for (double v : values) out_ << ' ' << std::setw(width - 1) << v;
         out_ << '\n';
         out_.flush();  // a diverging run keeps every row it reached
     }
@@ -56,7 +57,7 @@ protected:
 class Probes : public ProbesFormatFile {
 public:
     Probes(const Case& c, const FunctionObjectSettings& f, double t0) : ProbesFormatFile(c, f, t0, "p") {}
-    void execute(double time, const Particles& particles) override {
+    void execute(double time, ParticleSampler& particles) override {
         writeRow(time, probePressures(case_, settings_, particles));
     }
 };
@@ -64,26 +65,26 @@ public:
 class Elevation : public ProbesFormatFile {
 public:
     Elevation(const Case& c, const FunctionObjectSettings& f, double t0) : ProbesFormatFile(c, f, t0, "elevation") {}
-    void execute(double time, const Particles& particles) override {
+    void execute(double time, ParticleSampler& particles) override {
         writeRow(time, surfaceElevations(case_, settings_, particles));
     }
 };
 
 }  // namespace
 
-std::vector<double> probePressures(const Case& c, const FunctionObjectSettings& f, const Particles& s) {
+std::vector<double> probePressures(const Case& c, const FunctionObjectSettings& f, ParticleSampler& particles) {
     const double re = radiusOf(c, f);
     std::vector<double> values;
-    for (const Vector3& l : f.locations) {
+    for (const auto& near : particles.gather({f.locations, re, false})) {
         double weighted = 0, weights = 0;
-        for (std::size_t i = 0; i < s.size(); ++i) {
-            if (s.type[i] == static_cast<int>(ParticleType::Dummy)) continue;
-            const double dx = s.x[i] - l[0], dy = s.y[i] - l[1];
-            const double dz = c.particles.dimensions == 3 ? s.z[i] - l[2] : 0.0;
+        for (const ParticleSample& s : near) {
+            if (s.type == static_cast<int>(ParticleType::Dummy)) continue;
+            const std::size_t q = values.size();
+            const double dx = s.x - f.locations[q][0], dy = s.y - f.locations[q][1];
+            const double dz = c.particles.dimensions == 3 ? s.z - f.locations[q][2] : 0.0;
             const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
-            if (r >= re) continue;
             const double w = kernelWeight(c.schemes, std::max(r, 1e-9 * re), re);
-            weighted += w * s.p[i];
+            weighted += w * s.p;
             weights += w;
         }
         values.push_back(weights > 0 ? weighted / weights : std::numeric_limits<double>::quiet_NaN());
@@ -91,18 +92,14 @@ std::vector<double> probePressures(const Case& c, const FunctionObjectSettings& 
     return values;
 }
 
-std::vector<double> surfaceElevations(const Case& c, const FunctionObjectSettings& f, const Particles& s) {
+std::vector<double> surfaceElevations(const Case& c, const FunctionObjectSettings& f, ParticleSampler& particles) {
     const double l0 = c.particles.spacing;
-    const double radius = radiusOf(c, f);
     const bool is3D = c.particles.dimensions == 3;
     std::vector<double> values;
-    for (const Vector3& l : f.locations) {
+    for (const auto& column : particles.gather({f.locations, radiusOf(c, f), true})) {
         std::vector<double> fluid, solid;  // heights of the particles in the column
-        for (std::size_t i = 0; i < s.size(); ++i) {
-            const double dx = s.x[i] - l[0], dy = is3D ? s.y[i] - l[1] : 0.0;
-            if (dx * dx + dy * dy > radius * radius) continue;
-            (s.type[i] == static_cast<int>(ParticleType::Fluid) ? fluid : solid).push_back(is3D ? s.z[i] : s.y[i]);
-        }
+        for (const ParticleSample& s : column)
+            (s.type == static_cast<int>(ParticleType::Fluid) ? fluid : solid).push_back(is3D ? s.z : s.y);
         double elevation = 0;
         if (!fluid.empty()) {
             std::sort(fluid.begin(), fluid.end());

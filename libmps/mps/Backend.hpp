@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "Vector3.hpp"
+#include "mps/ParticleSampler.hpp"
 #include "particles/Particles.hpp"
 
 namespace mps {
@@ -32,7 +33,7 @@ struct StepReport {
     int badParticle = -1;      // index of a particle that is non-finite or left the domain
 };
 
-class Backend {
+class Backend : public ParticleSampler {
 public:
     virtual ~Backend() = default;
 

@@ -16,6 +16,9 @@ public:
     StepReport advance(double dt, const std::vector<MotionState>& motions) override;
     void keepGoodState() override { good_ = state_; }
     void restoreGoodState() override { state_ = good_; }
+    std::vector<std::vector<ParticleSample>> gather(const SampleQuery& query) override {
+        return gatherFrom(state_, query);
+    }
 
 private:
     StepConstants constants_;

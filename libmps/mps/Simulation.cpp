@@ -121,9 +121,10 @@ void Run::start(const BackendFactory& makeBackend) {
          << case_.particles.spacing << " m\n";
     backend_ = makeBackend(constants, log_);  // device and kernel-build errors stop here, before any output
     log_ << "Backend: " << backend_->description() << "\n"
-         << "Time step: deltaT " << control.deltaT << " s"
-         << (control.adjustTimeStep ? ", adjusted to maxCo " + std::to_string(control.maxCo) : std::string())
-         << "\nWrite: every " << control.writeInterval << (control.writeByRunTime ? " s" : " steps") << " to VTK/"
+         << "Time step: deltaT " << control.deltaT << " s";
+    if (control.adjustTimeStep) log_ << ", adjusted to maxCo " << control.maxCo;
+    if (control.adjustTimeStep && control.maxDeltaT < 1e300) log_ << " and maxDeltaT " << control.maxDeltaT << " s";
+    log_ << "\nWrite: every " << control.writeInterval << (control.writeByRunTime ? " s" : " steps") << " to VTK/"
          << case_.name << ".pvd (" << (control.binary ? "binary" : "ascii") << ")\n"
          << "Note: the pressure step is not in this build yet; fluid moves under gravity alone\n\n";
 
@@ -145,7 +146,7 @@ void Run::start(const BackendFactory& makeBackend) {
     functions_ = makeFunctionObjects(case_, startTime_);
     if (!restart) {
         write(startTime_);
-        for (auto& f : functions_) f->execute(startTime_, particles_);
+        for (auto& f : functions_) f->execute(startTime_, *backend_);
     }
 }
 
@@ -214,13 +215,13 @@ int Run::loop() {
         clock_->advance();
         maxSpeed_ = report.maxFluidSpeed;
         logStep(report);
-        if (!functions_.empty() || clock_->isWriteTime()) {
-            PhaseTimers::Scope scope(timers_, "download");
-            backend_->getState(particles_);
-        }
         if (!functions_.empty()) {
             PhaseTimers::Scope scope(timers_, "function objects");
-            for (auto& f : functions_) f->execute(clock_->time(), particles_);
+            for (auto& f : functions_) f->execute(clock_->time(), *backend_);
+        }
+        if (clock_->isWriteTime()) {
+            PhaseTimers::Scope scope(timers_, "download");
+            backend_->getState(particles_);
         }
         if (clock_->isWriteTime()) write(clock_->time());
         logProgress(clock_->finished());

@@ -18,6 +18,7 @@ namespace {
 struct Hydrostatic {
     Case c;
     Particles p;
+    HostSampler sampler{p};
     static constexpr double depth = 0.05;
     Hydrostatic(const std::string& name, const std::string& functions) {
         auto files = test::smallCase2D();
@@ -33,7 +34,7 @@ struct Hydrostatic {
 
 TEST(Probes, KernelWeightedMeanOfALinearFieldIsExactAtALatticeCentre) {
     Hydrostatic h("probe-values", "pr { type probes; fields (p); probeLocations ((0.045 0.025 0) (0.5 0.5 0)); }\n");
-    auto values = probePressures(h.c, h.c.control.functions[0], h.p);
+    auto values = probePressures(h.c, h.c.control.functions[0], h.sampler);
     ASSERT_EQ(values.size(), 2u);
     // Symmetric neighbours of a lattice point: the mean of a linear field is its value there.
     EXPECT_NEAR(values[0], 1000 * 9.81 * (0.05 - 0.025), 1e-9);
@@ -43,7 +44,7 @@ TEST(Probes, KernelWeightedMeanOfALinearFieldIsExactAtALatticeCentre) {
 TEST(Probes, WallParticlesCountDummiesDoNot) {
     Hydrostatic h("probe-walls", "pr { type probes; fields (p); probeLocations ((-0.015 0.02 0) (-0.035 0.02 0)); radius 0.012; }\n");
     for (std::size_t i = 0; i < h.p.size(); ++i) h.p.p[i] = h.p.type[i] == 1 ? 7.0 : (h.p.type[i] == 2 ? 1e6 : 0.0);
-    auto values = probePressures(h.c, h.c.control.functions[0], h.p);
+    auto values = probePressures(h.c, h.c.control.functions[0], h.sampler);
     // Within 0.012 of x = -0.015 lie the wall columns -0.005 and -0.015 and the dummy column -0.025.
     EXPECT_NEAR(values[0], 7.0, 1e-12);
     EXPECT_TRUE(std::isnan(values[1]));  // only dummies within 0.012 of x = -0.035
@@ -51,16 +52,16 @@ TEST(Probes, WallParticlesCountDummiesDoNot) {
 
 TEST(Elevation, TopOfTheContinuousColumn) {
     Hydrostatic h("elevation-values", "lvl { type elevation; locations ((0.045 0) (0.5 0)); }\n");
-    auto values = surfaceElevations(h.c, h.c.control.functions[0], h.p);
+    auto values = surfaceElevations(h.c, h.c.control.functions[0], h.sampler);
     EXPECT_NEAR(values[0], 0.05, 1e-12);  // 5 rows of 0.01: top particle 0.045 + half a spacing
     EXPECT_EQ(values[1], 0.0);            // dry
     // A drop above a gap of more than two spacings does not count.
     h.p.add(0.045, 0.09, 0, ParticleType::Fluid, -1);
-    EXPECT_NEAR(surfaceElevations(h.c, h.c.control.functions[0], h.p)[0], 0.05, 1e-12);
+    EXPECT_NEAR(surfaceElevations(h.c, h.c.control.functions[0], h.sampler)[0], 0.05, 1e-12);
     // A column lifted off the floor by more than two spacings is dry.
     for (std::size_t i = 0; i < h.p.size(); ++i)
         if (h.p.type[i] == 0) h.p.y[i] += 0.03;
-    EXPECT_EQ(surfaceElevations(h.c, h.c.control.functions[0], h.p)[0], 0.0);
+    EXPECT_EQ(surfaceElevations(h.c, h.c.control.functions[0], h.sampler)[0], 0.0);
 }
 
 TEST(FunctionObjects, FilesUseTheProbesFormat) {
@@ -68,8 +69,8 @@ TEST(FunctionObjects, FilesUseTheProbesFormat) {
                                 "lvl { type elevation; locations ((0.045 0)); }\n");
     {
         auto objects = makeFunctionObjects(h.c, 0.25);
-        for (auto& f : objects) f->execute(0.25, h.p);
-        for (auto& f : objects) f->execute(0.5, h.p);
+        for (auto& f : objects) f->execute(0.25, h.sampler);
+        for (auto& f : objects) f->execute(0.5, h.sampler);
     }
     std::istringstream probes(test::readText(h.c.dir / "postProcessing/pr/0.25/p"));
     std::string line;

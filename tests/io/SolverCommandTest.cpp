@@ -78,6 +78,14 @@ TEST(SolverCommand, DirectSolverNeedsTheCpuBackend) {
     expectNothingWritten(dir);
 }
 
+TEST(SolverCommand, UnknownDeviceIsAnErrorBeforeAnyOutput) {
+    auto dir = mps::test::writeCase("cli-unknown-device", mps::test::smallCase2D());
+    Result r = solver("-case " + dir.string() + " -backend opencl -device 99");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.output.find("Error: unknown OpenCL device 99; valid: 0"), std::string::npos) << r.output;
+    expectNothingWritten(dir);
+}
+
 TEST(SolverCommand, MissingCaseAndBadFlags) {
     Result r = solver("-case /nonexistent/case");
     EXPECT_EQ(r.status, 1);

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "OpenCl.hpp"
+#include "OpenClDevices.hpp"
 #include "TestCase.hpp"
 #include "mps/ReferenceBackend.hpp"
 #include "particles/ParticleGenerator.hpp"
@@ -110,5 +111,63 @@ TEST(OpenClBackend, UnknownDeviceIsAClearError) {
         FAIL();
     } catch (const std::runtime_error& e) {
         EXPECT_NE(std::string(e.what()).find("unknown OpenCL device 99; valid: 0"), std::string::npos) << e.what();
+    }
+}
+
+TEST(OpenClBackend, GatherFindsTheSameParticlesAsTheReference) {
+    // A 50 x 50 block of pitch 0.01, walls on its left half, pressure = 10 x index.
+    Particles block;
+    block.dimensions = 2;
+    for (int j = 0; j < 50; ++j)
+        for (int i = 0; i < 50; ++i) block.add(i * 0.01, j * 0.01, 0, i < 25 ? ParticleType::Wall : ParticleType::Fluid, -1);
+    for (std::size_t i = 0; i < block.size(); ++i) block.p[i] = 10.0 * i;
+    StepConstants constants;
+    constants.dimensions = 2;
+    ReferenceBackend reference(constants);
+    reference.setState(block);
+    BackendSettings settings;
+    std::ostringstream log;
+    auto opencl = makeOpenClBackend(settings, constants, {false}, log);
+    opencl->setState(block);
+    for (bool horizontal : {false, true}) {
+        // Radius large enough to overflow the first slot capacity in the column query.
+        const SampleQuery query{{{0.245, 0.205, 0}, {5.0, 5.0, 0}, {0.0, 0.3, 0}}, horizontal ? 0.15 : 0.021,
+                                horizontal};
+        auto want = reference.gather(query), got = opencl->gather(query);
+        ASSERT_EQ(want.size(), got.size());
+        for (std::size_t q = 0; q < want.size(); ++q) {
+            ASSERT_EQ(want[q].size(), got[q].size()) << "point " << q << " horizontal " << horizontal;
+            for (std::size_t k = 0; k < want[q].size(); ++k) {
+                EXPECT_EQ(want[q][k].index, got[q][k].index);
+                EXPECT_EQ(want[q][k].type, got[q][k].type);
+                EXPECT_EQ(want[q][k].y, got[q][k].y);
+                EXPECT_EQ(want[q][k].p, got[q][k].p);
+            }
+        }
+        if (horizontal) {
+            EXPECT_EQ(got[0].size(), 30u * 50u);  // more than the first slot capacity: the slots grew
+            EXPECT_EQ(got[1].size(), 0u);
+        } else {
+            EXPECT_EQ(got[0].size(), 12u);  // the 12 lattice points within 2.1 spacings of a cell centre
+            EXPECT_TRUE(got[1].empty());
+        }
+    }
+}
+
+TEST(OpenClBackend, KernelBuildFailureNamesProgramOptionsDeviceAndLog) {
+    DeviceChoice choice = chooseDevice(BackendSettings{});
+    cl::Context context(choice.device);
+    try {
+        // advance.cl alone lacks mps_common.h's definitions.
+        buildProgram(context, choice.device, "broken", {"kernels/advance.cl"}, "-cl-std=CL1.2 -DREAL=float");
+        FAIL();
+    } catch (const std::runtime_error& e) {
+        const std::string message = e.what();
+        EXPECT_NE(message.find("OpenCL kernel build failed: program 'broken', options '-cl-std=CL1.2 -DREAL=float', "
+                               "device '" + deviceName(choice.device) + "'"),
+                  std::string::npos)
+            << message;
+        EXPECT_NE(message.find("--- build log ---"), std::string::npos);
+        EXPECT_NE(message.find("WORK_GROUP"), std::string::npos) << message;  // the compiler's own words
     }
 }
