@@ -17,6 +17,16 @@ void ReferenceBackend::getState(Particles& particles) {
     particles.p = state_.p;
 }
 
+void ReferenceBackend::keepGoodState() {
+    const std::vector<double>* fields[7] = {&state_.x, &state_.y, &state_.z, &state_.u, &state_.v, &state_.w, &state_.p};
+    for (int k = 0; k < 7; ++k) good_[k] = *fields[k];
+}
+
+void ReferenceBackend::restoreGoodState() {
+    std::vector<double>* fields[7] = {&state_.x, &state_.y, &state_.z, &state_.u, &state_.v, &state_.w, &state_.p};
+    for (int k = 0; k < 7; ++k) *fields[k] = good_[k];
+}
+
 StepReport ReferenceBackend::advance(double dt, const std::vector<MotionState>& motions) {
     // Until the pressure step lands, fluid moves under gravity alone
     // (symplectic Euler); walls follow their prescribed motion.

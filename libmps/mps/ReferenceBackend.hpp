@@ -14,15 +14,16 @@ public:
     void setState(const Particles& particles) override { state_ = particles; }
     void getState(Particles& particles) override;
     StepReport advance(double dt, const std::vector<MotionState>& motions) override;
-    void keepGoodState() override { good_ = state_; }
-    void restoreGoodState() override { state_ = good_; }
+    void keepGoodState() override;
+    void restoreGoodState() override;
     std::vector<std::vector<ParticleSample>> gather(const SampleQuery& query) override {
         return gatherFrom(state_, query);
     }
 
 private:
     StepConstants constants_;
-    Particles state_, good_;
+    Particles state_;
+    std::vector<double> good_[7];  // x y z u v w p: what a step changes
 };
 
 }  // namespace mps

@@ -101,6 +101,56 @@ TEST(OpenClBackend, FlagsTheFirstParticleThatLeavesTheDomain) {
     EXPECT_EQ(back.y[7], tank.particles.y[7]);
 }
 
+TEST(OpenClBackend, ThreeDimensionsMatchTheReference) {
+    auto files = test::smallCase2D();
+    files["system/particleDict"] =
+        "dimensions 3;\nspacing 0.01;\nregions {\n water { type fluid; shape box; min (0 0 0); max (0.05 0.04 0.03); }\n"
+        " tank { type wall; shape container; min (0 0 0); max (0.06 0.06 0.06); wallLayers 1; dummyLayers 1; }\n}\n";
+    files["constant/g"] = "value (0.5 0 -9.81);\n";
+    Case c = readCase(test::writeCase("opencl-3d", files));
+    Particles particles = generateParticles(c);
+    StepConstants constants;
+    constants.dimensions = 3;
+    constants.gravity = c.physics.g;
+    simulationDomain(c, particles, constants.domainMin, constants.domainMax);
+    ReferenceBackend reference(constants);
+    reference.setState(particles);
+    std::ostringstream log;
+    auto opencl = makeOpenClBackend(BackendSettings{}, constants, {false}, log);
+    opencl->setState(particles);
+    for (int k = 0; k < 20; ++k) {
+        StepReport want = reference.advance(1e-3, {}), got = opencl->advance(1e-3, {});
+        ASSERT_NEAR(want.maxFluidSpeed, got.maxFluidSpeed, 1e-12);
+    }
+    Particles want = particles, got = particles;
+    reference.getState(want);
+    opencl->getState(got);
+    for (std::size_t i = 0; i < want.size(); ++i) {
+        ASSERT_NEAR(want.x[i], got.x[i], 1e-13);
+        ASSERT_NEAR(want.z[i], got.z[i], 1e-13);
+        ASSERT_NEAR(want.w[i], got.w[i], 1e-13);
+    }
+    // A 3D ball and a vertical column.
+    for (bool horizontal : {false, true}) {
+        const SampleQuery query{{{0.025, 0.015, 0.01}}, 0.021, horizontal};
+        auto a = reference.gather(query), b = opencl->gather(query);
+        ASSERT_EQ(a[0].size(), b[0].size());
+        ASSERT_FALSE(a[0].empty());
+        for (std::size_t k = 0; k < a[0].size(); ++k) EXPECT_EQ(a[0][k].index, b[0][k].index);
+    }
+}
+
+TEST(OpenClBackend, UnknownPlatformIsAClearError) {
+    BackendSettings settings;
+    settings.platform = "no-such-platform";
+    try {
+        chooseDevice(settings);
+        FAIL();
+    } catch (const std::runtime_error& e) {
+        EXPECT_STREQ(e.what(), "no OpenCL device on a platform matching 'no-such-platform'");
+    }
+}
+
 TEST(OpenClBackend, UnknownDeviceIsAClearError) {
     MovingTank tank;
     BackendSettings settings;
