@@ -95,18 +95,18 @@ void Run::start(const BackendFactory& makeBackend) {
     PhaseTimers::Scope scope(timers_, "set-up");
     const ControlSettings& control = case_.control;
     std::optional<RestartState> restart;
-    if (control.startFromLatest)
-        if (auto file = latestRestart(case_.dir)) {
-            restart = readRestart(*file);
-            log_ << "Restarting from " << file->string() << " at time " << restart->time << "\n";
-        }
+    std::optional<fs::path> restartFile;
+    if (control.startFromLatest && (restartFile = latestRestart(case_.dir))) {
+        restart = readRestart(*restartFile);
+        log_ << "Restarting from " << restartFile->string() << " at time " << restart->time << "\n";
+    }
 
     const Particles generated = generateParticles(case_);
     if (restart && (restart->particles.size() != generated.size() ||
                     restart->particles.dimensions != generated.dimensions))
-        throw InputError("restart state has " + std::to_string(restart->particles.size()) +
-                         " particles but system/particleDict generates " + std::to_string(generated.size()) +
-                         ": the geometry changed since it was written");
+        throw InputError("restart state '" + restartFile->string() + "' has " +
+                         std::to_string(restart->particles.size()) + " particles but system/particleDict generates " +
+                         std::to_string(generated.size()) + ": the geometry changed since it was written");
     particles_ = restart ? restart->particles : generated;
 
     StepConstants constants;
