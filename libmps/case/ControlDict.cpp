@@ -64,7 +64,7 @@ FunctionObjectSettings readFunction(const Entry& entry) {
 
 ControlSettings readControlDict(const Dictionary& d) {
     d.checkKeys({"application", "startFrom", "startTime", "stopAt", "endTime", "deltaT", "adjustTimeStep",
-                 "maxCo", "maxDeltaT", "writeControl", "writeInterval", "writeFormat", "backend", "functions"});
+                 "maxCo", "maxDeltaT", "writeControl", "writeInterval", "writeFormat", "purgeWrite", "backend", "functions"});
     ControlSettings c;
     c.startFromLatest = d.getChoiceOr("startFrom", {"startTime", "latestTime"}, "startTime") == "latestTime";
     c.startTime = d.getScalarOr("startTime", 0.0);
@@ -87,6 +87,9 @@ ControlSettings readControlDict(const Dictionary& d) {
         throw InputError(d.lookup("writeInterval").where, "writeInterval counts steps with writeControl timeStep: "
                                                           "it must be a whole number");
     c.binary = d.getChoiceOr("writeFormat", {"binary", "ascii"}, "binary") == "binary";
+    const long purge = d.getIntegerOr("purgeWrite", 0);
+    if (purge < 0) throw InputError(d.lookup("purgeWrite").where, "purgeWrite must be >= 0 (0 keeps every state)");
+    c.purgeWrite = static_cast<int>(purge);
     if (d.found("backend")) c.backend = readBackend(d.subDict("backend"));
     if (d.found("functions"))
         for (const Entry& e : d.subDict("functions").entries()) c.functions.push_back(readFunction(e));

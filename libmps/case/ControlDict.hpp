@@ -36,6 +36,7 @@ struct ControlSettings {
     bool writeByRunTime = false;  // writeControl runTime / adjustableRunTime, else timeStep
     double writeInterval = 1;     // seconds (runTime) or steps (timeStep)
     bool binary = true;
+    int purgeWrite = 0;  // keep only this many newest restart states; 0 keeps all
     BackendSettings backend;
     std::vector<FunctionObjectSettings> functions;
 };

@@ -1,5 +1,6 @@
 #include "RestartState.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -90,10 +91,12 @@ RestartState readRestart(const std::filesystem::path& file) {
     return s;
 }
 
-std::optional<std::filesystem::path> latestRestart(const std::filesystem::path& caseDir) {
-    std::optional<std::filesystem::path> best;
-    double bestTime = -1e300;
-    if (!std::filesystem::is_directory(caseDir / "restart")) return best;
+namespace {
+
+// Every restart state under <case>/restart with its time, oldest first.
+std::vector<std::pair<double, std::filesystem::path>> restartStates(const std::filesystem::path& caseDir) {
+    std::vector<std::pair<double, std::filesystem::path>> states;
+    if (!std::filesystem::is_directory(caseDir / "restart")) return states;
     for (const auto& entry : std::filesystem::directory_iterator(caseDir / "restart")) {
         if (entry.path().extension() != ".state") continue;
         std::ifstream in(entry.path(), std::ios::binary);
@@ -105,12 +108,25 @@ std::optional<std::filesystem::path> latestRestart(const std::filesystem::path& 
         get(in, dims);
         get(in, n);
         get(in, time);
-        if (in && std::memcmp(head, magic, sizeof magic) == 0 && time > bestTime) {
-            bestTime = time;
-            best = entry.path();
-        }
+        if (in && std::memcmp(head, magic, sizeof magic) == 0) states.emplace_back(time, entry.path());
     }
-    return best;
+    std::sort(states.begin(), states.end());
+    return states;
+}
+
+}  // namespace
+
+std::optional<std::filesystem::path> latestRestart(const std::filesystem::path& caseDir) {
+    auto states = restartStates(caseDir);
+    if (states.empty()) return std::nullopt;
+    return states.back().second;
+}
+
+void purgeRestarts(const std::filesystem::path& caseDir, int keep) {
+    if (keep <= 0) return;
+    auto states = restartStates(caseDir);
+    for (std::size_t i = 0; i + static_cast<std::size_t>(keep) < states.size(); ++i)
+        std::filesystem::remove(states[i].second);
 }
 
 }  // namespace mps

@@ -23,5 +23,7 @@ std::filesystem::path writeRestart(const std::filesystem::path& caseDir, const R
 RestartState readRestart(const std::filesystem::path& file);
 // The state with the latest time under <case>/restart, if any.
 std::optional<std::filesystem::path> latestRestart(const std::filesystem::path& caseDir);
+// Removes all but the `keep` latest states (controlDict's purgeWrite).
+void purgeRestarts(const std::filesystem::path& caseDir, int keep);
 
 }  // namespace mps

@@ -157,6 +157,7 @@ void Run::write(double time) {
     writeVtu(case_.dir / "VTK" / file, particles_, case_.control.binary);
     pvd_.add(time, file);
     writeRestart(case_.dir, {time, clock_->step(), clock_->deltaT(), maxSpeed_, nextFrame_, particles_});
+    purgeRestarts(case_.dir, case_.control.purgeWrite);
     lastWritten_ = time;
     log_ << "Writing frame " << file << " at time " << time << "\n";
 }

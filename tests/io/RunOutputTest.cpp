@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <regex>
@@ -107,6 +108,18 @@ TEST(RunOutput, RestartContinuesExactlyWhereTheFirstRunStopped) {
     for (std::size_t k = 0; k < fa.size(); ++k) EXPECT_EQ(fa[k].first, fb[k].first);
     // The probe file of the second part starts at the restart time.
     EXPECT_TRUE(std::filesystem::exists(split / "postProcessing/pr/0.008/p"));
+}
+
+TEST(RunOutput, PurgeWriteKeepsTheNewestRestartStates) {
+    auto files = test::smallCase2D();
+    files["system/controlDict"] += "purgeWrite 2;\nwriteInterval 2;\n";
+    auto dir = test::writeCase("run-purge", files);
+    ASSERT_EQ(run(dir), Success);
+    std::vector<std::string> names;
+    for (const auto& e : std::filesystem::directory_iterator(dir / "restart")) names.push_back(e.path().filename());
+    std::sort(names.begin(), names.end());
+    EXPECT_EQ(names, (std::vector<std::string>{"0.008.state", "0.01.state"}));
+    EXPECT_EQ(pvdFrames(dir / "VTK/run-purge.pvd").size(), 6u);  // every frame stays
 }
 
 TEST(RunOutput, DivergingRunWritesItsLastGoodStateAndFails) {

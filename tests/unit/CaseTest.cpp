@@ -102,7 +102,7 @@ TEST(CaseErrors, UnknownKeywordListsTheValidOnes) {
     EXPECT_EQ(caseError(files, "case-unknown-key"),
               "system/controlDict:4: unknown keyword 'writeIntervall' in this file; valid: application startFrom "
               "startTime stopAt endTime deltaT adjustTimeStep maxCo maxDeltaT writeControl writeInterval "
-              "writeFormat backend functions");
+              "writeFormat purgeWrite backend functions");
 }
 
 TEST(CaseErrors, UnknownChoiceListsTheValidOnes) {
