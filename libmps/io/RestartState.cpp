@@ -40,6 +40,23 @@ void forEachArray(Particles& p, Double onDouble, Int onInt) {
     for (auto* a : {&p.surface, &p.type, &p.id, &p.motion}) onInt(*a);
 }
 
+// The fixed head of a state file: magic, dimensions, particle count, time.
+struct Header {
+    std::int32_t dims = 0;
+    std::int64_t count = 0;
+    double time = 0;
+};
+
+bool readHeader(std::istream& in, Header& h) {
+    char head[sizeof magic];
+    in.read(head, sizeof head);
+    if (!in || std::memcmp(head, magic, sizeof magic) != 0) return false;
+    get(in, h.dims);
+    get(in, h.count);
+    get(in, h.time);
+    return static_cast<bool>(in);
+}
+
 }  // namespace
 
 std::filesystem::path writeRestart(const std::filesystem::path& caseDir, const RestartState& state) {
@@ -67,24 +84,19 @@ std::filesystem::path writeRestart(const std::filesystem::path& caseDir, const R
 
 RestartState readRestart(const std::filesystem::path& file) {
     std::ifstream in(file, std::ios::binary);
-    char head[sizeof magic];
-    in.read(head, sizeof head);
-    if (!in || std::memcmp(head, magic, sizeof magic) != 0)
-        throw std::runtime_error("'" + file.string() + "' is not a clMPS restart state");
+    Header h;
+    if (!readHeader(in, h)) throw std::runtime_error("'" + file.string() + "' is not a clMPS restart state");
     RestartState s;
-    std::int32_t dims;
-    std::int64_t n, step, frame;
-    get(in, dims);
-    get(in, n);
-    get(in, s.time);
+    s.time = h.time;
+    std::int64_t step, frame;
     get(in, step);
     get(in, s.deltaT);
     get(in, s.maxSpeed);
     get(in, frame);
     s.step = static_cast<long>(step);
     s.nextFrame = static_cast<long>(frame);
-    s.particles.dimensions = dims;
-    const std::size_t count = static_cast<std::size_t>(n);
+    s.particles.dimensions = h.dims;
+    const std::size_t count = static_cast<std::size_t>(h.count);
     forEachArray(s.particles, [&](std::vector<double>& a) { getArray(in, a, count); },
                  [&](std::vector<std::int32_t>& a) { getArray(in, a, count); });
     if (!in) throw std::runtime_error("restart state '" + file.string() + "' is truncated");
@@ -100,15 +112,8 @@ std::vector<std::pair<double, std::filesystem::path>> restartStates(const std::f
     for (const auto& entry : std::filesystem::directory_iterator(caseDir / "restart")) {
         if (entry.path().extension() != ".state") continue;
         std::ifstream in(entry.path(), std::ios::binary);
-        char head[sizeof magic];
-        std::int32_t dims;
-        std::int64_t n;
-        double time;
-        in.read(head, sizeof head);
-        get(in, dims);
-        get(in, n);
-        get(in, time);
-        if (in && std::memcmp(head, magic, sizeof magic) == 0) states.emplace_back(time, entry.path());
+        Header h;
+        if (readHeader(in, h)) states.emplace_back(h.time, entry.path());
     }
     std::sort(states.begin(), states.end());
     return states;
