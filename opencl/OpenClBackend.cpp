@@ -47,7 +47,7 @@ public:
 
     void setState(const Particles& particles) override {
         count_ = particles.size();
-        host_ = particles;
+        types_ = particles.type;
         auto upload = [&](const std::vector<double>& values) {
             std::vector<Real> converted(values.begin(), values.end());
             return cl::Buffer(context_, CL_MEM_READ_WRITE | CL_MEM_COPY_HOST_PTR,
@@ -67,6 +67,7 @@ public:
             good_[k] = upload(*fields[k]);
         }
         pressure_ = upload(particles.p);
+        goodPressure_ = upload(particles.p);
         type_ = uploadInts(particles.type);
         if (features_.motion) {
             motion_ = uploadInts(particles.motion);
@@ -113,7 +114,6 @@ public:
             gather_.setArg(a++, static_cast<cl_int>(count_));
             for (int k = 0; k < 3; ++k) gather_.setArg(a++, state_[k]);
             gather_.setArg(a++, pressure_);
-            gather_.setArg(a++, type_);
             gather_.setArg(a++, static_cast<cl_int>(points));
             gather_.setArg(a++, pointBuffer);
             gather_.setArg(a++, static_cast<Real>(query.radius * query.radius));
@@ -138,7 +138,7 @@ public:
             for (int s = 0; s < counts[q]; ++s) {
                 const std::size_t k = q * slotCapacity_ + static_cast<std::size_t>(s);
                 const cl_int i = indices[k];
-                found[q].push_back({i, host_.type[static_cast<std::size_t>(i)], data[4 * k], data[4 * k + 1],
+                found[q].push_back({i, types_[static_cast<std::size_t>(i)], data[4 * k], data[4 * k + 1],
                                     data[4 * k + 2], data[4 * k + 3]});
             }
             // Atomics left them in any order.
@@ -190,15 +190,16 @@ public:
         return report;
     }
 
-    void keepGoodState() override { copyAll(state_, good_); }
-    void restoreGoodState() override { copyAll(good_, state_); }
+    void keepGoodState() override { copyAll(state_, pressure_, good_, goodPressure_); }
+    void restoreGoodState() override { copyAll(good_, goodPressure_, state_, pressure_); }
 
 private:
     static constexpr bool isDouble = sizeof(Real) == sizeof(double);
 
-    void copyAll(cl::Buffer (&from)[6], cl::Buffer (&to)[6]) {
+    void copyAll(cl::Buffer (&from)[6], cl::Buffer& fromP, cl::Buffer (&to)[6], cl::Buffer& toP) {
         if (count_ == 0) return;
         for (int k = 0; k < 6; ++k) queue_.enqueueCopyBuffer(from[k], to[k], 0, 0, count_ * sizeof(Real));
+        queue_.enqueueCopyBuffer(fromP, toP, 0, 0, count_ * sizeof(Real));
         queue_.finish();
     }
 
@@ -212,9 +213,9 @@ private:
     std::size_t workGroup_ = 256, count_ = 0, groups_ = 1;
     double buildSeconds_ = 0;
     std::string description_;
-    Particles host_;                  // the state as set: its type array serves gather()
+    std::vector<std::int32_t> types_;  // fixed for the run: gather() reports them from here
     cl::Buffer state_[6], good_[6];   // x y z u v w
-    cl::Buffer pressure_, home_[3], type_, motion_, motionState_, groupSpeed_, groupBad_;
+    cl::Buffer pressure_, goodPressure_, home_[3], type_, motion_, motionState_, groupSpeed_, groupBad_;
     cl::Buffer slotCount_, slotIndex_, slotData_;  // gather(): per point, how many found, which, and their x y z p
     std::size_t slotPoints_ = 0, slotCapacity_ = 1024;
     std::vector<Real> motionHost_;

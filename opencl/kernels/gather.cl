@@ -5,7 +5,7 @@
 
 __kernel void gatherNear(const int count,
                          __global const REAL* x, __global const REAL* y, __global const REAL* z,
-                         __global const REAL* p, __global const int* type,
+                         __global const REAL* p,
                          const int points, __global const REAL* pointXYZ,
                          const REAL radius2, const int horizontal, const int capacity,
                          __global int* slotCount, __global int* slotIndex,
