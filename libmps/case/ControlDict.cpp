@@ -64,7 +64,8 @@ FunctionObjectSettings readFunction(const Entry& entry) {
 
 ControlSettings readControlDict(const Dictionary& d) {
     d.checkKeys({"application", "startFrom", "startTime", "stopAt", "endTime", "deltaT", "adjustTimeStep",
-                 "maxCo", "maxDeltaT", "writeControl", "writeInterval", "writeFormat", "purgeWrite", "backend", "functions"});
+                 "maxCo", "maxDeltaT", "writeControl", "writeInterval", "writeFormat", "purgeWrite", "backend",
+                 "functions"});
     ControlSettings c;
     c.startFromLatest = d.getChoiceOr("startFrom", {"startTime", "latestTime"}, "startTime") == "latestTime";
     c.startTime = d.getScalarOr("startTime", 0.0);

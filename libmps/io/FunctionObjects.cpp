@@ -74,14 +74,15 @@ public:
 
 std::vector<double> probePressures(const Case& c, const FunctionObjectSettings& f, ParticleSampler& particles) {
     const double re = radiusOf(c, f);
+    const auto near = particles.gather({f.locations, re, false});
     std::vector<double> values;
-    for (const auto& near : particles.gather({f.locations, re, false})) {
+    for (std::size_t q = 0; q < near.size(); ++q) {
+        const Vector3& l = f.locations[q];
         double weighted = 0, weights = 0;
-        for (const ParticleSample& s : near) {
+        for (const ParticleSample& s : near[q]) {
             if (s.type == static_cast<int>(ParticleType::Dummy)) continue;
-            const std::size_t q = values.size();
-            const double dx = s.x - f.locations[q][0], dy = s.y - f.locations[q][1];
-            const double dz = c.particles.dimensions == 3 ? s.z - f.locations[q][2] : 0.0;
+            const double dx = s.x - l[0], dy = s.y - l[1];
+            const double dz = c.particles.dimensions == 3 ? s.z - l[2] : 0.0;
             const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
             const double w = kernelWeight(c.schemes, std::max(r, 1e-9 * re), re);
             weighted += w * s.p;

@@ -17,14 +17,18 @@ void ReferenceBackend::getState(Particles& particles) {
     particles.p = state_.p;
 }
 
+std::array<std::vector<double>*, 7> ReferenceBackend::changingArrays() {
+    return {&state_.x, &state_.y, &state_.z, &state_.u, &state_.v, &state_.w, &state_.p};
+}
+
 void ReferenceBackend::keepGoodState() {
-    const std::vector<double>* fields[7] = {&state_.x, &state_.y, &state_.z, &state_.u, &state_.v, &state_.w, &state_.p};
-    for (int k = 0; k < 7; ++k) good_[k] = *fields[k];
+    auto arrays = changingArrays();
+    for (std::size_t k = 0; k < arrays.size(); ++k) good_[k] = *arrays[k];
 }
 
 void ReferenceBackend::restoreGoodState() {
-    std::vector<double>* fields[7] = {&state_.x, &state_.y, &state_.z, &state_.u, &state_.v, &state_.w, &state_.p};
-    for (int k = 0; k < 7; ++k) *fields[k] = good_[k];
+    auto arrays = changingArrays();
+    for (std::size_t k = 0; k < arrays.size(); ++k) *arrays[k] = good_[k];
 }
 
 StepReport ReferenceBackend::advance(double dt, const std::vector<MotionState>& motions) {

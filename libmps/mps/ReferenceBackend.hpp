@@ -2,6 +2,8 @@
 // The plain serial CPU path, in double precision: the reference every OpenCL
 // kernel is tested against.
 
+#include <array>
+
 #include "mps/Backend.hpp"
 
 namespace mps {
@@ -21,9 +23,11 @@ public:
     }
 
 private:
+    std::array<std::vector<double>*, 7> changingArrays();  // x y z u v w p: what a step changes
+
     StepConstants constants_;
     Particles state_;
-    std::vector<double> good_[7];  // x y z u v w p: what a step changes
+    std::array<std::vector<double>, 7> good_;
 };
 
 }  // namespace mps

@@ -221,10 +221,12 @@ int Run::loop() {
             for (auto& f : functions_) f->execute(clock_->time(), *backend_);
         }
         if (clock_->isWriteTime()) {
-            PhaseTimers::Scope scope(timers_, "download");
-            backend_->getState(particles_);
+            {
+                PhaseTimers::Scope scope(timers_, "download");
+                backend_->getState(particles_);
+            }
+            write(clock_->time());
         }
-        if (clock_->isWriteTime()) write(clock_->time());
         logProgress(clock_->finished());
     }
     log_ << "\n";
