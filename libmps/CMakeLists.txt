@@ -12,8 +12,17 @@ add_library(mps
   particles/Particles.cpp
   particles/ParticleGenerator.cpp
   mps/CellList.cpp
+  mps/NeighbourList.cpp
+  mps/LatticeReference.cpp
+  mps/MpsModel.cpp
+  mps/ExplicitStep.cpp
+  mps/Collision.cpp
+  mps/SurfaceDetection.cpp
+  mps/PressureSource.cpp
+  mps/PressureEquation.cpp
+  mps/PressureSolver.cpp
+  mps/PressureGradient.cpp
   mps/ParticleSampler.cpp
-  mps/NumberDensity.cpp
   mps/ReferenceBackend.cpp
   mps/TimeControl.cpp
   mps/Simulation.cpp

@@ -90,6 +90,8 @@ public:
         }
         if (count_ > 0) queue_.enqueueReadBuffer(pressure_, CL_TRUE, 0, count_ * sizeof(Real), buffer.data());
         particles.p.assign(buffer.begin(), buffer.end());
+        particles.n.assign(count_, 0.0);  // number density and surface come with the MPS kernels
+        particles.surface.assign(count_, 0);
     }
 
     std::vector<std::vector<ParticleSample>> gather(const SampleQuery& query) override {

@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(mps_test_support support/TestCase.cpp)
+add_library(mps_test_support support/TestCase.cpp support/Lattice.cpp)
 target_include_directories(mps_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(mps_test_support PUBLIC mps GTest::gtest)
 target_compile_definitions(mps_test_support PUBLIC
@@ -21,7 +21,11 @@ mps_test(unit_tests unit
   unit/CaseTest.cpp
   unit/ParticleGeneratorTest.cpp
   unit/TimeControlTest.cpp
-  unit/NumberDensityTest.cpp
+  unit/LatticeReferenceTest.cpp
+  unit/NeighbourSearchTest.cpp
+  unit/MpsOperatorsTest.cpp
+  unit/PressureEquationTest.cpp
+  unit/ConservationTest.cpp
   unit/ArgumentsTest.cpp)
 
 mps_test(io_tests io
@@ -60,3 +64,8 @@ if(PVBATCH AND XVFB_RUN AND PARAVIEW_PYTHON)
                    ${CMAKE_CURRENT_BINARY_DIR}/tutorials/damBreak2D/VTK/damBreak2D.pvd)
   set_tests_properties(paraview.opensDamBreak2D PROPERTIES LABELS io FIXTURES_REQUIRED damBreak2D_output)
 endif()
+
+# Whole tutorials against analytic and measured references (minutes, not seconds).
+mps_test(validation_tests validation
+  validation/ValidationRun.cpp
+  validation/DamBreakValidationTest.cpp)

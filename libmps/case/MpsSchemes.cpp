@@ -16,7 +16,7 @@ double bounded(const Dictionary& d, const std::string& key, double fallback, dou
 }  // namespace
 
 SchemeSettings readMpsSchemes(const Dictionary& d) {
-    d.checkKeys({"kernel", "radii", "pressureSource", "surfaceDetection", "pressureGradient", "collision"});
+    d.checkKeys({"kernel", "radii", "pressureSource", "surfaceDetection", "pressureGradient", "negativePressure", "collision"});
     SchemeSettings s;
     s.kernel = d.getChoiceOr("kernel", {"improved", "original"}, s.kernel);
     if (d.found("radii")) {
@@ -44,6 +44,7 @@ SchemeSettings readMpsSchemes(const Dictionary& d) {
         g.checkKeys({"type"});
         s.pressureGradient = g.getChoice("type", {"minimum", "symmetric"});
     }
+    s.clampNegativePressure = d.getChoiceOr("negativePressure", {"clamp", "keep"}, "clamp") == "clamp";
     if (d.found("collision")) {
         const Dictionary& c = d.subDict("collision");
         c.checkKeys({"enabled", "distance", "coefficient"});

@@ -19,6 +19,7 @@ struct SchemeSettings {
     double beta = 0.97;
     double alpha = 0.9;
     std::string pressureGradient = "minimum";  // minimum | symmetric
+    bool clampNegativePressure = true;         // negativePressure clamp | keep
     bool collision = true;
     double collisionDistance = 0.5;
     double collisionCoefficient = 0.2;

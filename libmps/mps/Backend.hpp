@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "Vector3.hpp"
+#include "io/PhaseTimers.hpp"
+#include "mps/MpsModel.hpp"
 #include "mps/ParticleSampler.hpp"
 #include "particles/Particles.hpp"
 
@@ -18,6 +20,7 @@ struct StepConstants {
     int dimensions = 3;
     Vector3 gravity{0, 0, -9.81};
     Vector3 domainMin{}, domainMax{};
+    MpsModel model;  // spacing 0: no pressure step (a backend that only moves particles)
 };
 
 // Where each prescribed motion puts its particles at the end of a step:
@@ -27,10 +30,21 @@ struct MotionState {
     Vector3 velocity{};
 };
 
+// How the pressure equation of a step was solved. Residuals are
+// |b - A p| / |b|, initial from the previous step's pressure.
+struct PressureSolveReport {
+    bool solved = false;  // false where the backend has no pressure step
+    double initialResidual = 0;
+    double finalResidual = 0;
+    int iterations = 0;
+    bool converged = true;
+};
+
 // What a step reports back: the one small read-back per step.
 struct StepReport {
     double maxFluidSpeed = 0;  // for the Courant number
     int badParticle = -1;      // index of a particle that is non-finite or left the domain
+    PressureSolveReport pressure;
 };
 
 class Backend : public ParticleSampler {
@@ -40,7 +54,7 @@ public:
     // e.g. "cpu reference, double" or "OpenCL: NVIDIA H100 (NVIDIA CUDA), single".
     virtual std::string description() const = 0;
     virtual void setState(const Particles& particles) = 0;
-    // Fills position, velocity and pressure; type, id and home positions are unchanged.
+    // Fills position, velocity, pressure, n and surface; type, id and home positions are unchanged.
     virtual void getState(Particles& particles) = 0;
 
     // Advances from t to t + dt; `motions` holds each motion's state at t + dt.
@@ -50,6 +64,9 @@ public:
     // the last state that passed its checks.
     virtual void keepGoodState() = 0;
     virtual void restoreGoodState() = 0;
+
+    // Time per phase of the step, where the backend measures it (else null).
+    virtual const PhaseTimers* stepPhases() const { return nullptr; }
 };
 
 }  // namespace mps

@@ -1,8 +1,10 @@
 #pragma once
-// Serial cell-list neighbour search for the CPU reference: particles sorted
-// by the cell (of side `cellSize`) they lie in; neighbours are found in the
-// 3^D cells around a point.
+// Cell-linked list, the neighbour search the OpenCL backend uses too:
+// cell key per particle -> counting sort by key (stable, so the order inside
+// a cell is the particle order) -> start of each cell's range. Neighbours of
+// a point are found in the 3^D cells around it. Rebuilding reuses storage.
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -12,40 +14,44 @@ namespace mps {
 
 class CellList {
 public:
-    CellList(const Particles& particles, double cellSize);
+    CellList() = default;
+    CellList(const Particles& particles, double cellSize) { build(particles, cellSize); }
+
+    // Sorts the particles into cells of side `cellSize` (at least the largest
+    // radius that will be searched).
+    void build(const Particles& particles, double cellSize);
 
     // Calls visit(j) for every particle j within `radius` (<= cellSize) of
-    // (x, y, z), j in ascending order of cell then index.
+    // (x, y, z), in ascending order of cell, then index.
     template <class Visit>
     void forEachNear(double x, double y, double z, double radius, Visit visit) const;
 
 private:
-    std::int64_t key(long ix, long iy, long iz) const { return (ix * ny_ + iy) * nz_ + iz; }
     long cellOf(double coordinate, int axis) const;
 
-    const Particles& particles_;
-    double cellSize_;
+    const Particles* particles_ = nullptr;
+    double cellSize_ = 1;
     double origin_[3] = {0, 0, 0};
-    long nx_ = 1, ny_ = 1, nz_ = 1;
-    std::vector<std::int64_t> sortedKeys_;
-    std::vector<std::uint32_t> sortedIndex_;
+    long cells_[3] = {1, 1, 1};
+    std::vector<std::uint32_t> key_;         // cell of each particle
+    std::vector<std::uint32_t> cellStart_;   // particles of cell c: sorted_[cellStart_[c] .. cellStart_[c+1])
+    std::vector<std::uint32_t> sorted_;      // particle indices by cell
 };
 
 template <class Visit>
 void CellList::forEachNear(double x, double y, double z, double radius, Visit visit) const {
+    const Particles& s = *particles_;
     const double r2 = radius * radius;
-    const long cx = cellOf(x, 0), cy = cellOf(y, 1), cz = cellOf(z, 2);
-    const long dz = particles_.dimensions == 3 ? 1 : 0;
-    for (long ix = cx - 1; ix <= cx + 1; ++ix)
-        for (long iy = cy - 1; iy <= cy + 1; ++iy)
-            for (long iz = cz - dz; iz <= cz + dz; ++iz) {
-                if (ix < 0 || iy < 0 || iz < 0 || ix >= nx_ || iy >= ny_ || iz >= nz_) continue;
-                const std::int64_t k = key(ix, iy, iz);
-                auto lo = std::lower_bound(sortedKeys_.begin(), sortedKeys_.end(), k);
-                for (auto it = lo; it != sortedKeys_.end() && *it == k; ++it) {
-                    std::uint32_t j = sortedIndex_[it - sortedKeys_.begin()];
-                    double ddx = particles_.x[j] - x, ddy = particles_.y[j] - y, ddz = particles_.z[j] - z;
-                    if (ddx * ddx + ddy * ddy + ddz * ddz <= r2) visit(j);
+    const long c[3] = {cellOf(x, 0), cellOf(y, 1), cellOf(z, 2)};
+    const long reachZ = s.dimensions == 3 ? 1 : 0;
+    for (long ix = std::max(c[0] - 1, 0L); ix <= std::min(c[0] + 1, cells_[0] - 1); ++ix)
+        for (long iy = std::max(c[1] - 1, 0L); iy <= std::min(c[1] + 1, cells_[1] - 1); ++iy)
+            for (long iz = std::max(c[2] - reachZ, 0L); iz <= std::min(c[2] + reachZ, cells_[2] - 1); ++iz) {
+                const std::size_t cell = (ix * cells_[1] + iy) * cells_[2] + iz;
+                for (std::uint32_t k = cellStart_[cell]; k < cellStart_[cell + 1]; ++k) {
+                    const std::uint32_t j = sorted_[k];
+                    const double dx = s.x[j] - x, dy = s.y[j] - y, dz = s.z[j] - z;
+                    if (dx * dx + dy * dy + dz * dz <= r2) visit(j);
                 }
             }
 }

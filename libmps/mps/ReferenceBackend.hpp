@@ -1,19 +1,34 @@
 #pragma once
 // The plain serial CPU path, in double precision: the reference every OpenCL
-// kernel is tested against.
+// kernel is tested against. One step (Koshizuka & Oka's semi-implicit
+// scheme, as in the seed paper's Fig. 1):
+//   neighbour search -> viscosity + gravity, prediction r*, u* (walls move)
+//   -> collision -> neighbour search at r* -> n* and free surface
+//   -> pressure source and CSR assembly -> linear solve (negative p to 0)
+//   -> pressure-gradient correction of u and r.
+// Every array is kept between steps, so a settled run allocates nothing in
+// its loops.
 
 #include <array>
+#include <optional>
 
 #include "mps/Backend.hpp"
+#include "mps/CellList.hpp"
+#include "mps/NeighbourList.hpp"
+#include "mps/PressureEquation.hpp"
+#include "mps/PressureSolver.hpp"
 
 namespace mps {
 
 class ReferenceBackend : public Backend {
 public:
-    explicit ReferenceBackend(const StepConstants& constants) : constants_(constants) {}
+    // Constants without a model (spacing 0) give the explicit step and wall
+    // motion only, with no viscosity or pressure: what the OpenCL backend's
+    // kernels are compared against so far.
+    explicit ReferenceBackend(const StepConstants& constants);
 
     std::string description() const override { return "cpu reference, double"; }
-    void setState(const Particles& particles) override { state_ = particles; }
+    void setState(const Particles& particles) override;
     void getState(Particles& particles) override;
     StepReport advance(double dt, const std::vector<MotionState>& motions) override;
     void keepGoodState() override;
@@ -21,13 +36,30 @@ public:
     std::vector<std::vector<ParticleSample>> gather(const SampleQuery& query) override {
         return gatherFrom(state_, query);
     }
+    const PhaseTimers* stepPhases() const override { return &phases_; }
+
+    // The state and the last step's pressure system, for tests.
+    const Particles& state() const { return state_; }
+    const PressureSystem& pressureSystem() const { return system_; }
 
 private:
-    std::array<std::vector<double>*, 7> changingArrays();  // x y z u v w p: what a step changes
+    bool hasModel() const { return constants_.model.spacing > 0; }
+    void findNeighbours();
+    void updateNumberDensity();
+    std::array<std::vector<double>*, 8> changingArrays();  // x y z u v w p n: what a step changes
 
     StepConstants constants_;
     Particles state_;
-    std::array<std::vector<double>, 7> good_;
+    std::array<std::vector<double>, 8> good_;
+    std::vector<std::int32_t> goodSurface_;
+
+    CellList cells_;
+    NeighbourList neighbours_;
+    std::vector<double> scratch_[3];
+    std::vector<double> numberDensity_, source_;
+    PressureSystem system_;
+    std::optional<PressureSolver> solver_;
+    PhaseTimers phases_;
 };
 
 }  // namespace mps

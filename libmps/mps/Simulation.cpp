@@ -12,7 +12,6 @@
 #include "io/PvdWriter.hpp"
 #include "io/RestartState.hpp"
 #include "io/VtuWriter.hpp"
-#include "mps/NumberDensity.hpp"
 #include "mps/TimeControl.hpp"
 #include "particles/ParticleGenerator.hpp"
 
@@ -60,7 +59,9 @@ private:
     void checkSolverChoice() const;
     void start(const BackendFactory& makeBackend);
     void write(double time);
+    void logModel(const MpsModel& m);
     void logStep(const StepReport& report);
+    void logTimes();
     void logProgress(bool last);
     int diverged(const StepReport& report, double failedTime);
 
@@ -112,6 +113,7 @@ void Run::start(const BackendFactory& makeBackend) {
     StepConstants constants;
     constants.dimensions = case_.particles.dimensions;
     constants.gravity = case_.physics.g;
+    constants.model = makeMpsModel(case_);
     simulationDomain(case_, generated, constants.domainMin, constants.domainMax);
 
     log_ << "Case: " << case_.name << " (" << fs::absolute(case_.dir).lexically_normal().string() << ")\n"
@@ -125,8 +127,8 @@ void Run::start(const BackendFactory& makeBackend) {
     if (control.adjustTimeStep) log_ << ", adjusted to maxCo " << control.maxCo;
     if (control.adjustTimeStep && control.maxDeltaT < 1e300) log_ << " and maxDeltaT " << control.maxDeltaT << " s";
     log_ << "\nWrite: every " << control.writeInterval << (control.writeByRunTime ? " s" : " steps") << " to VTK/"
-         << case_.name << ".pvd (" << (control.binary ? "binary" : "ascii") << ")\n"
-         << "Note: the pressure step is not in this build yet; fluid moves under gravity alone\n\n";
+         << case_.name << ".pvd (" << (control.binary ? "binary" : "ascii") << ")\n";
+    logModel(constants.model);
 
     if (restart) {
         startTime_ = restart->time;
@@ -141,6 +143,7 @@ void Run::start(const BackendFactory& makeBackend) {
         clock_.emplace(control, case_.particles.spacing, control.startTime, 0, control.deltaT);
     }
     backend_->setState(particles_);
+    backend_->getState(particles_);  // n and surface of the initial state
     backend_->keepGoodState();
     fs::create_directories(case_.dir / "VTK");
     functions_ = makeFunctionObjects(case_, startTime_);
@@ -152,7 +155,6 @@ void Run::start(const BackendFactory& makeBackend) {
 
 void Run::write(double time) {
     PhaseTimers::Scope scope(timers_, "output");
-    evaluateNumberDensity(case_.schemes, case_.particles.spacing, particles_);
     const std::string file = case_.name + "_" + std::to_string(nextFrame_++) + ".vtu";
     writeVtu(case_.dir / "VTK" / file, particles_, case_.control.binary);
     pvd_.add(time, file);
@@ -162,10 +164,51 @@ void Run::write(double time) {
     log_ << "Writing frame " << file << " at time " << time << "\n";
 }
 
+void Run::logModel(const MpsModel& m) {
+    const SchemeSettings& s = case_.schemes;
+    const PressureSolverSettings& p = case_.pressureSolver;
+    log_ << "MPS: kernel " << s.kernel << "; radii " << s.radiusNumberDensity << " " << s.radiusGradient << " "
+         << s.radiusLaplacian << " l0 (number density, gradient, Laplacian); n0 " << m.n0NumberDensity << " "
+         << m.n0Gradient << " " << m.n0Laplacian << ", lambda " << m.lambda / (m.spacing * m.spacing)
+         << " l0^2, |F|0 " << m.F0 << "\n"
+         << "     source " << s.pressureSource;
+    if (s.pressureSource == "mixed") log_ << " (gamma " << s.gamma << ")";
+    log_ << "; surface " << s.surfaceDetection << " (beta " << s.beta;
+    if (s.surfaceDetection == "asymmetry") log_ << ", alpha " << s.alpha;
+    log_ << "); gradient " << s.pressureGradient << "; negative pressure "
+         << (s.clampNegativePressure ? "clamped to 0" : "kept") << "; collision ";
+    if (s.collision)
+        log_ << s.collisionDistance << " l0, coefficient " << s.collisionCoefficient;
+    else
+        log_ << "off";
+    log_ << "\n     PPE " << p.solver;
+    if (p.solver != "direct")
+        log_ << " (" << p.preconditioner << "), tolerance " << p.tolerance << ", relTol " << p.relTol << ", maxIter "
+             << p.maxIter;
+    log_ << "\n\n";
+}
+
 void Run::logStep(const StepReport& report) {
     log_ << "Time = " << clock_->time() << "\n\n"
          << "deltaT = " << clock_->stepTaken() << "\n"
-         << "Co = " << clock_->courant() << "  (max fluid speed " << report.maxFluidSpeed << " m/s)\n\n";
+         << "Co = " << clock_->courant() << "  (max fluid speed " << report.maxFluidSpeed << " m/s)\n";
+    const PressureSolveReport& p = report.pressure;
+    if (p.solved) {
+        log_ << case_.pressureSolver.solver << ":  Solving for p, Initial residual = " << p.initialResidual
+             << ", Final residual = " << p.finalResidual << ", No Iterations " << p.iterations << "\n";
+        if (!p.converged)
+            log_ << "Warning: the pressure solve did not converge in maxIter " << case_.pressureSolver.maxIter
+                 << " (residual " << p.finalResidual << ")\n";
+    }
+    log_ << "\n";
+}
+
+void Run::logTimes() {
+    timers_.print(log_);
+    if (const PhaseTimers* phases = backend_->stepPhases()) {
+        log_ << "of which, in the step:\n";
+        phases->print(log_);
+    }
 }
 
 void Run::logProgress(bool last) {
@@ -185,7 +228,10 @@ int Run::diverged(const StepReport& report, double failedTime) {
     Particles failed = particles_;
     backend_->getState(failed);
     const int i = report.badParticle;
-    log_ << "\nError: the run diverged at time " << failedTime << " (step " << clock_->step() + 1 << "): "
+    log_ << "\nError: the run diverged at time " << failedTime << " (step " << clock_->step() + 1 << "): ";
+    if (report.pressure.solved && !std::isfinite(report.pressure.finalResidual))
+        log_ << "the pressure equation's residual is not finite; ";
+    log_
          << typeName(failed.type[i]) << " particle id " << failed.id[i] << " at (" << failed.x[i] << ' '
          << failed.y[i] << ' ' << failed.z[i] << ") with velocity (" << failed.u[i] << ' ' << failed.v[i] << ' '
          << failed.w[i] << ") is "
@@ -197,7 +243,7 @@ int Run::diverged(const StepReport& report, double failedTime) {
     backend_->getState(particles_);
     if (clock_->time() > lastWritten_) write(clock_->time());
     log_ << "The last good state (time " << clock_->time() << ") is written.\n";
-    timers_.print(log_);
+    logTimes();
     return Diverged;
 }
 
@@ -230,7 +276,7 @@ int Run::loop() {
         logProgress(clock_->finished());
     }
     log_ << "\n";
-    timers_.print(log_);
+    logTimes();
     log_ << "End\n";
     return Success;
 }

@@ -65,9 +65,19 @@ TEST(RunOutput, PvdListsEveryFrameWithItsTime) {
     EXPECT_NE(log.find("End\n"), std::string::npos);
 }
 
-TEST(RunOutput, GravityStepMatchesFreeFall) {
-    auto dir = test::writeCase("run-free-fall", test::smallCase2D());
-    ASSERT_EQ(run(dir), Success);
+TEST(RunOutput, AFallingBlockOfWaterFallsFreely) {
+    // Far from the walls every fluid particle gets the same u* = u + g dt, so
+    // the divergence and n* - n0 vanish and the pressure is zero, up to the
+    // rounding of the positions: n*/n0 - 1 ~ 1e-15 times rho/dt^2 = 1e9 gives
+    // pressures of ~1e-4 Pa, velocity changes of ~1e-8 m/s.
+    auto files = test::smallCase2D();
+    files["system/particleDict"] =
+        "dimensions 2;\nspacing 0.01;\n"
+        "regions\n{\n    water { type fluid; shape box; min (0.02 0.3); max (0.08 0.36); }\n"
+        "    tank { type wall; shape container; min (0 0); max (0.1 0.4); wallLayers 2; dummyLayers 2; }\n}\n";
+    auto dir = test::writeCase("run-free-fall", files);
+    std::string log;
+    ASSERT_EQ(run(dir, &log), Success) << log;
     RestartState end = readRestart(*latestRestart(dir));
     ASSERT_EQ(end.time, 0.01);
     // Symplectic Euler over 10 steps of 1 ms: v = -g t, y = y0 - g dt^2 (1 + ... + 10).
@@ -77,9 +87,25 @@ TEST(RunOutput, GravityStepMatchesFreeFall) {
             EXPECT_EQ(end.particles.y[i], end.particles.homeY[i]);
             continue;
         }
-        EXPECT_NEAR(end.particles.v[i], -9.81 * 0.01, 1e-14);
-        EXPECT_NEAR(end.particles.y[i], end.particles.homeY[i] - drop, 1e-14);
+        EXPECT_NEAR(end.particles.v[i], -9.81 * 0.01, 1e-6);
+        EXPECT_NEAR(end.particles.y[i], end.particles.homeY[i] - drop, 1e-9);
+        EXPECT_LT(end.particles.p[i], 1e-2);
     }
+}
+
+TEST(RunOutput, WaterAtRestOnTheFloorIsPushedUpByPressure) {
+    auto dir = test::writeCase("run-at-rest", test::smallCase2D());
+    std::string log;
+    ASSERT_EQ(run(dir, &log), Success) << log;
+    EXPECT_NE(log.find("BiCGSTAB:  Solving for p, Initial residual = "), std::string::npos) << log;
+    RestartState end = readRestart(*latestRestart(dir));
+    double bottom = 0;
+    for (std::size_t i = 0; i < end.particles.size(); ++i) {
+        if (end.particles.type[i] != 0) continue;
+        EXPECT_GT(end.particles.y[i], 0.0);  // no particle sinks through the floor
+        if (end.particles.homeY[i] < 0.01) bottom = std::max(bottom, end.particles.p[i]);
+    }
+    EXPECT_GT(bottom, 100.0);  // of the order of rho g h = 490 Pa
 }
 
 TEST(RunOutput, RestartContinuesExactlyWhereTheFirstRunStopped) {

@@ -1,0 +1,21 @@
+#pragma once
+// Reference values of the initial square (cubic) lattice of pitch l0, from
+// sums over the neighbours of one particle: n0 for an interior particle,
+// lambda of the Laplacian model, and |F|0, the asymmetry of a particle on a
+// flat free surface (its neighbours are the lattice half-space below it and
+// its own layer).
+
+#include "mps/MpsModel.hpp"
+
+namespace mps {
+
+struct LatticeSums {
+    double n0 = 0;      // sum_j W(r_j)
+    double lambda = 0;  // sum_j W r_j^2 / sum_j W
+    double F0 = 0;      // D / n0 |sum_{j below or level} (r_i - r_j) / r W|
+    int neighbours = 0; // lattice points with 0 < r < re
+};
+
+LatticeSums latticeSums(KernelType kernel, int dimensions, double spacing, double re);
+
+}  // namespace mps

@@ -1,0 +1,43 @@
+#pragma once
+// The MPS model of a case in numbers: the choices of system/mpsSchemes and
+// system/mpsSolution, the radii in metres, and the reference values (n0 per
+// radius, lambda, |F|0) of the initial lattice. Built once at set-up.
+
+#include "Vector3.hpp"
+#include "case/MpsSolution.hpp"
+
+namespace mps {
+
+struct Case;
+
+enum class KernelType { Improved, Original };
+enum class PressureSourceType { Density, Mixed };       // Koshizuka & Oka 1996 ; Tanaka & Masunaga 2010 / Lee et al. 2011
+enum class SurfaceDetectionType { NumberDensity, Asymmetry };  // n* < beta n0 ; Zhang & Wan 2011
+enum class PressureGradientType { Minimum, Symmetric };  // Koshizuka's p_min ; p_i + p_j
+
+struct MpsModel {
+    double spacing = 0;  // l0, m
+    double rho = 1000, nu = 0;
+    KernelType kernel = KernelType::Improved;
+    double reNumberDensity = 0, reGradient = 0, reLaplacian = 0;  // m
+    double n0NumberDensity = 0, n0Gradient = 0, n0Laplacian = 0;  // initial lattice, interior particle
+    double lambda = 0;                                            // Laplacian model, at reLaplacian
+    double F0 = 0;  // |F| of a particle on a flat surface of the lattice, at reNumberDensity
+    PressureSourceType source = PressureSourceType::Mixed;
+    double gamma = 0.01;
+    SurfaceDetectionType surface = SurfaceDetectionType::Asymmetry;
+    double beta = 0.97, alpha = 0.9;
+    PressureGradientType gradient = PressureGradientType::Minimum;
+    bool clampNegativePressure = true;
+    bool collision = true;
+    double collisionDistance = 0;  // m
+    double collisionCoefficient = 0.2;
+    PressureSolverSettings solver;
+
+    double largestRadius() const;
+};
+
+// Reads the numbers from the case and computes the lattice references.
+MpsModel makeMpsModel(const Case& c);
+
+}  // namespace mps

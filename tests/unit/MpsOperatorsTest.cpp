@@ -1,0 +1,167 @@
+// The MPS models on the interior of a lattice, where they are exact: the
+// gradient model (Eq. 5) reproduces the gradient of a linear field and the
+// Laplacian model (Eq. 7-8) the Laplacian of a quadratic one, because the
+// lattice sums of odd powers of r_ij vanish and lambda is defined by the
+// same sum. Near the edges the neighbourhood is truncated and they are not.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "Lattice.hpp"
+#include "mps/CellList.hpp"
+#include "mps/ExplicitStep.hpp"
+#include "mps/KernelWeight.hpp"
+#include "mps/NeighbourList.hpp"
+#include "mps/PressureGradient.hpp"
+#include "mps/PressureSource.hpp"
+#include "mps/SurfaceDetection.hpp"
+
+using namespace mps;
+using namespace mps::test;
+
+namespace {
+
+struct Block {
+    int dims, nx, ny, nz;
+    double l0;
+    StepConstants k;
+    Particles p;
+    CellList cells;
+    NeighbourList list;
+
+    Block(int d, int n, double spacing, const SchemeSettings& schemes = {})
+        : dims(d), nx(n), ny(n), nz(d == 3 ? n : 1), l0(spacing), k(latticeConstants(d, spacing, schemes)),
+          p(latticeBlock(d, n, n, n, spacing)) {
+        cells.build(p, k.model.largestRadius());
+        list.build(cells, p, k.model.largestRadius());
+    }
+    std::size_t centre() const { return latticeIndex(nx / 2, ny / 2, dims == 3 ? nz / 2 : 0, nx, ny); }
+};
+
+// <lap phi>_i = 2D/(n0 lambda) sum_j (phi_j - phi_i) W, as the pressure equation and viscosity use it.
+double laplacian(const Block& b, const std::vector<double>& phi, std::size_t i) {
+    const MpsModel& m = b.k.model;
+    double sum = 0;
+    for (const std::uint32_t* j = b.list.begin(i); j != b.list.end(i); ++j) {
+        const double r = std::sqrt(std::pow(b.p.x[*j] - b.p.x[i], 2) + std::pow(b.p.y[*j] - b.p.y[i], 2) +
+                                   std::pow(b.p.z[*j] - b.p.z[i], 2));
+        sum += (phi[*j] - phi[i]) * kernelWeight(m.kernel, r, m.reLaplacian);
+    }
+    return 2.0 * b.dims / (m.n0Laplacian * m.lambda) * sum;
+}
+
+}  // namespace
+
+TEST(MpsOperators, GradientOfALinearFieldIsExactInTheInterior) {
+    for (const char* type : {"minimum", "symmetric"})
+        for (int dims : {2, 3}) {
+            SchemeSettings s;
+            s.pressureGradient = type;
+            Block b(dims, dims == 3 ? 9 : 15, 0.01, s);
+            const double a[3] = {120, -40, dims == 3 ? 75 : 0};
+            for (std::size_t i = 0; i < b.p.size(); ++i)
+                b.p.p[i] = 3000 + a[0] * b.p.x[i] + a[1] * b.p.y[i] + a[2] * b.p.z[i];
+            double g[3];
+            pressureGradient(b.k, b.list, b.p, b.centre(), g);
+            // Rounding only: sums of ~30 terms of size 2 p / l0 = 6e5 (symmetric form).
+            for (int c = 0; c < 3; ++c) EXPECT_NEAR(g[c], a[c], 1e-8) << type << " " << dims << "D component " << c;
+        }
+}
+
+TEST(MpsOperators, GradientNearAnEdgeIsNotExact) {
+    Block b(2, 15, 0.01);
+    for (std::size_t i = 0; i < b.p.size(); ++i) b.p.p[i] = 100 * b.p.x[i];
+    double g[3];
+    pressureGradient(b.k, b.list, b.p, latticeIndex(0, 7, 0, 15, 15), g);  // left edge: one-sided
+    EXPECT_GT(std::abs(g[0] - 100), 10.0);
+}
+
+TEST(MpsOperators, LaplacianOfAQuadraticFieldIsExactInTheInterior) {
+    for (int dims : {2, 3}) {
+        Block b(dims, dims == 3 ? 11 : 17, 0.01);
+        std::vector<double> phi(b.p.size()), phiX(b.p.size());
+        for (std::size_t i = 0; i < b.p.size(); ++i) {
+            phi[i] = b.p.x[i] * b.p.x[i] + b.p.y[i] * b.p.y[i] + b.p.z[i] * b.p.z[i];  // lap = 2D
+            phiX[i] = 5 * b.p.x[i] * b.p.x[i] + 2 * b.p.x[i];                      // lap = 10
+        }
+        EXPECT_NEAR(laplacian(b, phi, b.centre()), 2.0 * dims, 1e-9) << dims << "D";
+        EXPECT_NEAR(laplacian(b, phiX, b.centre()), 10.0, 1e-9) << dims << "D";
+    }
+}
+
+TEST(MpsOperators, ViscosityOfAShearFlowIsItsLaplacian) {
+    // u = (c y^2, 0): nu lap u = (2 c nu, 0); gravity off to see it alone.
+    Block b(2, 17, 0.01);
+    b.k.gravity = {0, 0, 0};
+    b.k.model.nu = 1e-3;
+    const double c = 50;
+    for (std::size_t i = 0; i < b.p.size(); ++i) b.p.u[i] = c * b.p.y[i] * b.p.y[i];
+    const std::size_t i = b.centre();
+    const double u0 = b.p.u[i], dt = 1e-4;
+    std::vector<double> scratch[3];
+    explicitStep(b.k, b.list, dt, b.p, scratch);
+    EXPECT_NEAR((b.p.u[i] - u0) / dt, 2 * c * b.k.model.nu, 1e-9);
+    EXPECT_NEAR(b.p.x[i], (b.nx / 2) * b.l0 + dt * b.p.u[i], 1e-15);
+}
+
+TEST(MpsOperators, DivergenceOfALinearVelocityIsExactInTheInterior) {
+    Block b(3, 9, 0.01);
+    for (std::size_t i = 0; i < b.p.size(); ++i) {
+        b.p.u[i] = 2 * b.p.x[i];
+        b.p.v[i] = -0.5 * b.p.y[i];
+        b.p.w[i] = 3 * b.p.z[i] + b.p.x[i];
+    }
+    EXPECT_NEAR(velocityDivergence(b.k, b.list, b.p, b.centre()), 4.5, 1e-10);
+}
+
+TEST(SurfaceDetection, InteriorIsFullAndTheEdgesAreSurface) {
+    for (const char* type : {"numberDensity", "asymmetry"}) {
+        SchemeSettings s;
+        s.surfaceDetection = type;
+        Block b(2, 12, 0.01, s);
+        std::vector<double> n;
+        numberDensityAndSurface(b.k, b.list, b.p, n, b.p.surface);
+        const auto at = [&](int i, int j) { return latticeIndex(i, j, 0, 12, 12); };
+        EXPECT_NEAR(n[at(6, 6)], b.k.model.n0NumberDensity, 1e-12);
+        EXPECT_EQ(b.p.surface[at(6, 6)], 0) << type;
+        EXPECT_EQ(b.p.surface[at(6, 11)], 1) << type;  // top row
+        EXPECT_EQ(b.p.surface[at(0, 6)], 1) << type;   // left column
+        EXPECT_EQ(b.p.surface[at(6, 9)], 0) << type;   // three rows in: a full neighbourhood
+    }
+}
+
+TEST(SurfaceDetection, AsymmetryKeepsAnInteriorParticleWithAThinNeighbourhood) {
+    // Remove a few particles symmetrically around the centre: n* drops below
+    // beta n0 but F stays zero, so only numberDensity calls it surface.
+    for (const char* type : {"numberDensity", "asymmetry"}) {
+        SchemeSettings s;
+        s.surfaceDetection = type;
+        Block b(2, 13, 0.01, s);
+        const std::size_t c = b.centre();
+        for (std::size_t i = 0; i < b.p.size(); ++i) {
+            const double dx = b.p.x[i] - b.p.x[c], dy = b.p.y[i] - b.p.y[c];
+            if (std::abs(std::abs(dx) - 0.02) < 1e-9 && std::abs(dy) < 1e-9) b.p.x[i] += 10;  // (+-2, 0)
+            if (std::abs(std::abs(dy) - 0.02) < 1e-9 && std::abs(dx) < 1e-9) b.p.x[i] += 10;  // (0, +-2)
+        }
+        b.cells.build(b.p, b.k.model.largestRadius());
+        b.list.build(b.cells, b.p, b.k.model.largestRadius());
+        std::vector<double> n;
+        numberDensityAndSurface(b.k, b.list, b.p, n, b.p.surface);
+        EXPECT_LT(n[c], b.k.model.beta * b.k.model.n0NumberDensity);
+        EXPECT_GT(n[c], sparseNumberDensity * b.k.model.n0NumberDensity);
+        EXPECT_EQ(b.p.surface[c], std::string(type) == "numberDensity" ? 1 : 0) << type;
+    }
+}
+
+TEST(SurfaceDetection, IsolatedParticleIsSurfaceAndDummiesNever) {
+    Block b(2, 1, 0.01);
+    b.p.add(5, 5, 0, ParticleType::Dummy, -1);
+    b.cells.build(b.p, b.k.model.largestRadius());
+    b.list.build(b.cells, b.p, b.k.model.largestRadius());
+    std::vector<double> n;
+    numberDensityAndSurface(b.k, b.list, b.p, n, b.p.surface);
+    EXPECT_EQ(n[0], 0.0);
+    EXPECT_EQ(b.p.surface[0], 1);
+    EXPECT_EQ(b.p.surface[1], 0);
+}
