@@ -68,4 +68,5 @@ endif()
 # Whole tutorials against analytic and measured references (minutes, not seconds).
 mps_test(validation_tests validation
   validation/ValidationRun.cpp
-  validation/DamBreakValidationTest.cpp)
+  validation/DamBreakValidationTest.cpp
+  validation/HydrostaticValidationTest.cpp)

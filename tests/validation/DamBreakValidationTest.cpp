@@ -10,7 +10,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 
+#include "TestCase.hpp"
 #include "ValidationRun.hpp"
 #include "mps_common.h"
 
@@ -19,11 +22,11 @@ using namespace mps::test;
 
 namespace {
 
-constexpr double a = 0.146, l0 = 0.00365, g = 9.81;
+constexpr double g = 9.81;
 
 // The farthest fluid particle that has a fluid neighbour within 2.1 l0 (lone
 // spray does not count), plus half a spacing: Z(0) = 1 exactly.
-double frontPosition(const Particles& p) {
+double frontPosition(const Particles& p, double l0) {
     std::vector<std::size_t> fluid;
     for (std::size_t i = 0; i < p.size(); ++i)
         if (p.type[i] == MPS_FLUID) fluid.push_back(i);
@@ -37,7 +40,7 @@ double frontPosition(const Particles& p) {
 
 // The top of the continuous water column in the first column of particles
 // at the upstream wall (x < l0), as the contract's elevation measures it.
-double columnHeight(const Particles& p) {
+double columnHeight(const Particles& p, double l0) {
     std::vector<double> heights;
     for (std::size_t i = 0; i < p.size(); ++i)
         if (p.type[i] == MPS_FLUID && p.x[i] < l0) heights.push_back(p.y[i]);
@@ -51,46 +54,137 @@ double columnHeight(const Particles& p) {
     return top + l0 / 2;
 }
 
-}  // namespace
+// Pressure in a column of width a (wall at x = 0) and height H the instant
+// it is released (Laplace's equation: p = 0 on the top and the free side,
+// dp/dx = 0 on the wall, dp/dy = -rho g on the floor), as a cosine series.
+double initialDamBreakPressure(double x, double y, double a, double H, double rho, double gravity) {
+    double sum = 0;
+    for (int n = 0; n < 2000; ++n) {
+        const double k = (n + 0.5) * M_PI / a;
+        const double c = 2 * (n % 2 ? -1.0 : 1.0) / ((n + 0.5) * M_PI);  // 1 = sum c_n cos(k_n x) on [0, a)
+        // sinh(k (H - y)) / cosh(k H), written without overflow.
+        const double ratio = (std::exp(-k * y) - std::exp(-k * (2 * H - y))) / (1 + std::exp(-2 * k * H));
+        sum += c / k * ratio * std::cos(k * x);
+    }
+    return rho * gravity * sum;
+}
 
-TEST(DamBreak2D, FrontAndColumnHeightFollowMartinAndMoyce) {
-    const TutorialRun run = runTutorial("damBreak2D", "writeInterval 0.005;\n");
-    ASSERT_EQ(run.status, 0) << run.log.substr(run.log.size() > 3000 ? run.log.size() - 3000 : 0);
+struct Comparison {
+    CurveError frontRaw, frontFit, heightRaw, heightFit;
+};
+
+// Front and column height of every written state against Tables 2 and 6,
+// printed as a table.
+Comparison compareWithMartinMoyce(const TutorialRun& run, double a, double l0) {
     std::vector<std::pair<double, double>> front, height;
     for (const RestartState& s : run.states) {
-        front.emplace_back(s.time * std::sqrt(2 * g / a), frontPosition(s.particles) / a);
-        height.emplace_back(s.time * std::sqrt(g / a), columnHeight(s.particles) / (2 * a));
-        ASSERT_EQ(s.particles.size(), run.states.front().particles.size());
+        front.emplace_back(s.time * std::sqrt(2 * g / a), frontPosition(s.particles, l0) / a);
+        height.emplace_back(s.time * std::sqrt(g / a), columnHeight(s.particles, l0) / (2 * a));
+        EXPECT_EQ(s.particles.size(), run.states.front().particles.size());
     }
-    ASSERT_NEAR(front.front().second, 1.0, 1e-9);
+    EXPECT_NEAR(front.front().second, 1.0, 1e-9);
     const auto table2 = readValidationTable("mm1952_n2_2_front_table2.csv");
     const auto table6 = readValidationTable("mm1952_n2_2_height_table6.csv");
     const double tauEnd = height.back().first;
-
-    const CurveError frontRaw = compareCurves(front, table2, 3.0, 0);
-    const CurveError frontFit = bestShift(front, table2, 3.0, 0.6);
-    const CurveError heightRaw = compareCurves(height, table6, tauEnd, 0);
-    const CurveError heightFit = bestShift(height, table6, tauEnd, 0.6);
-    std::printf("damBreak2D vs Martin & Moyce (n^2 = 2), a = %.3f m, l0 = a/%.0f:\n", a, a / l0);
-    std::printf("  front Z(T), T <= 3:   RMS %.4f (%d points); with delay dT = %.2f: RMS %.4f\n", frontRaw.rms,
-                frontRaw.points, frontFit.shift, frontFit.rms);
+    Comparison c;
+    c.frontRaw = compareCurves(front, table2, 3.0, 0);
+    c.frontFit = bestShift(front, table2, 3.0, 0.6);
+    c.heightRaw = compareCurves(height, table6, tauEnd, 0);
+    c.heightFit = bestShift(height, table6, tauEnd, 0.6);
+    std::printf("%s vs Martin & Moyce (n^2 = 2), a = %.3f m, l0 = a/%.0f:\n", run.dir.filename().c_str(), a, a / l0);
+    std::printf("  front Z(T), T <= 3:   RMS %.4f (%d points); with delay dT = %.2f: RMS %.4f\n", c.frontRaw.rms,
+                c.frontRaw.points, c.frontFit.shift, c.frontFit.rms);
     std::printf("  height H(tau), tau <= %.2f: RMS %.4f (%d points); with delay dtau = %.2f: RMS %.4f\n", tauEnd,
-                heightRaw.rms, heightRaw.points, heightFit.shift, heightFit.rms);
+                c.heightRaw.rms, c.heightRaw.points, c.heightFit.shift, c.heightFit.rms);
     std::printf("  T      Z measured  Z simulated  Z simulated at T - dT\n");
     for (const auto& [T, Z] : table2) {
-        if (T <= 0 || T > 3.4) continue;
+        if (T <= 0 || T > front.back().first) continue;
         std::printf("  %.2f   %.2f        %.3f        %.3f\n", T, Z, compareCurves(front, {{T, 0}}, 9, 0).rms,
-                    compareCurves(front, {{T, 0}}, 9, frontFit.shift).rms);
+                    compareCurves(front, {{T, 0}}, 9, c.frontFit.shift).rms);
     }
     std::printf("  tau    H measured  H simulated  H simulated at tau - dtau\n");
     for (const auto& [tau, H] : table6) {
         if (tau <= 0 || tau > tauEnd) continue;
         std::printf("  %.2f   %.2f        %.3f        %.3f\n", tau, H, compareCurves(height, {{tau, 0}}, 99, 0).rms,
-                    compareCurves(height, {{tau, 0}}, 99, heightFit.shift).rms);
+                    compareCurves(height, {{tau, 0}}, 99, c.heightFit.shift).rms);
     }
-    EXPECT_GE(frontRaw.points, 10);
-    EXPECT_LT(frontRaw.rms, 1.0);
-    EXPECT_LT(frontFit.rms, 1.0);
-    EXPECT_LT(heightRaw.rms, 1.0);
-    EXPECT_LT(heightFit.rms, 1.0);
+    return c;
+}
+
+// Bounds, in units of the measured quantities:
+//  - front without delay: MPS and SPH codes lead the experiment by dT = 0.2-0.3
+//    (the gate did not open instantly) and the front moves at dZ/dT ~ 1.3, so
+//    a lead of 0.3 is ~0.4 in Z: bound 0.45;
+//  - front with the fitted delay: the experiment's marks are 1/9 = 0.11 apart;
+//    bound 0.1, and the delay itself must come out in [0.15, 0.4];
+//  - column height: marks 1/18 = 0.056 apart, and the height at the wall is
+//    noisy in a particle method (splashes, a gap in the column): 0.08 either way.
+void expectWithinBounds(const Comparison& c) {
+    EXPECT_GE(c.frontRaw.points, 10);
+    EXPECT_LT(c.frontRaw.rms, 0.45);
+    EXPECT_LT(c.frontFit.rms, 0.1);
+    EXPECT_GE(c.frontFit.shift, 0.15);
+    EXPECT_LE(c.frontFit.shift, 0.4);
+    EXPECT_GE(c.heightRaw.points, 8);
+    EXPECT_LT(c.heightRaw.rms, 0.08);
+    EXPECT_LT(c.heightFit.rms, 0.08);
+}
+
+}  // namespace
+
+TEST(DamBreak2D, FrontAndColumnHeightFollowMartinAndMoyce) {
+    const TutorialRun run = runTutorial("damBreak2D", "writeInterval 0.005;\n");
+    ASSERT_EQ(run.status, 0) << run.log.substr(run.log.size() > 3000 ? run.log.size() - 3000 : 0);
+    expectWithinBounds(compareWithMartinMoyce(run, 0.146, 0.00365));
+}
+
+// A column collapse written only from the contract, of another size and
+// resolution (a = 0.1 m, l0 = a/25), with gamma 0.02, numberDensity surface
+// detection and CG: it must run to its end, keep every particle, give the
+// same agreement and the right pressure under the column as it is released.
+TEST(DamBreak2D, AColumnOfAnotherSizeWrittenFromTheContract) {
+    const std::string header = "FoamFile { version 2.0; format ascii; class dictionary; object x; }\n";
+    const auto dir = writeCase(
+        "columnCollapse",
+        {{"system/controlDict",
+          header + "startFrom startTime;\nstartTime 0;\nendTime 0.24;\ndeltaT 1e-4;\nadjustTimeStep yes;\n"
+                   "maxCo 0.2;\nmaxDeltaT 4e-4;\nwriteControl adjustableRunTime;\nwriteInterval 0.004;\n"
+                   "writeFormat ascii;\nbackend { type cpu; device auto; platform auto; precision double; }\n"
+                   "functions { floor { type probes; fields (p); probeLocations ((0.05 0.006 0)); } }\n"},
+         {"system/mpsSchemes",
+          header + "kernel improved;\nradii { numberDensity 2.1; gradient 2.1; laplacian 3.1; }\n"
+                   "pressureSource { type mixed; gamma 0.02; }\n"
+                   "surfaceDetection { type numberDensity; beta 0.97; }\npressureGradient { type minimum; }\n"
+                   "collision { enabled yes; distance 0.5; coefficient 0.2; }\n"},
+         {"system/mpsSolution",
+          header + "solvers { p { solver CG; preconditioner Jacobi; tolerance 1e-8; relTol 0; maxIter 2000; } }\n"},
+         {"system/particleDict",
+          header + "dimensions 2;\nspacing 0.004;\nregions\n{\n"
+                   "    water { type fluid; shape box; min (0 0); max (0.1 0.2); }\n"
+                   "    tank { type wall; shape container; min (0 0); max (0.5 0.3); wallLayers 2; dummyLayers 2; }\n"
+                   "}\n"},
+         {"constant/transportProperties", header + "rho 1000;\nnu 1e-6;\n"},
+         {"constant/g", header + "dimensions [0 1 -2 0 0 0 0];\nvalue (0 -9.81 0);\n"}});
+    const TutorialRun run = runCase(dir);
+    ASSERT_EQ(run.status, 0) << run.log.substr(run.log.size() > 3000 ? run.log.size() - 3000 : 0);
+    EXPECT_NEAR(run.states.back().time, 0.24, 1e-12);
+    expectWithinBounds(compareWithMartinMoyce(run, 0.1, 0.004));
+    // The floor pressure in the first steps, before the column has moved,
+    // against the potential-flow solution at t = 0+.
+    std::ifstream probe(dir / "postProcessing/floor/0/p");
+    std::string line;
+    double sum = 0;
+    int count = 0;
+    while (std::getline(probe, line)) {
+        if (line.empty() || line[0] == '#') continue;
+        double t, p;
+        std::istringstream(line) >> t >> p;
+        if (t >= 0.002 && t <= 0.006) sum += p, ++count;
+    }
+    ASSERT_GT(count, 5);
+    const double expected = initialDamBreakPressure(0.05, 0.006, 0.1, 0.2, 1000, 9.81);
+    std::printf("  floor probe (0.05, 0.006), t in [0.002, 0.006] s: %.1f Pa; potential flow at t = 0+: %.1f Pa "
+                "(column at rest: %.1f Pa)\n",
+                sum / count, expected, 1000 * 9.81 * (0.2 - 0.006));
+    EXPECT_NEAR(sum / count, expected, 0.05 * expected);
 }

@@ -22,6 +22,12 @@ TutorialRun runTutorial(const std::string& name, const std::string& controlDictE
     for (const char* sub : {"system", "constant"})
         fs::copy(source / sub, run.dir / sub, fs::copy_options::recursive);
     if (!controlDictExtra.empty()) std::ofstream(run.dir / "system/controlDict", std::ios::app) << controlDictExtra;
+    return runCase(run.dir);
+}
+
+TutorialRun runCase(const fs::path& dir) {
+    TutorialRun run;
+    run.dir = dir;
     const Case c = readCase(run.dir);
     std::ostringstream log;
     run.status = runSimulation(
