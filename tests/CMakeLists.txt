@@ -70,3 +70,10 @@ mps_test(validation_tests validation
   validation/ValidationRun.cpp
   validation/DamBreakValidationTest.cpp
   validation/HydrostaticValidationTest.cpp)
+
+# Benchmarks: time per particle-step, never pass/fail (./Alltest leaves them out).
+add_test(NAME benchmark.damBreak2D.cpu
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/particleStep.sh $<TARGET_FILE:mpsSolver>
+                 ${PROJECT_SOURCE_DIR}/tutorials/damBreak2D ${CMAKE_CURRENT_BINARY_DIR}/benchmarks/damBreak2D
+                 -backend cpu)
+set_tests_properties(benchmark.damBreak2D.cpu PROPERTIES LABELS benchmark)
