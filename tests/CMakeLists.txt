@@ -7,7 +7,7 @@ target_link_libraries(mps_test_support PUBLIC mps GTest::gtest)
 target_compile_definitions(mps_test_support PUBLIC
   MPS_SOLVER_PATH="$<TARGET_FILE:mpsSolver>"
   MPS_TUTORIALS_DIR="${PROJECT_SOURCE_DIR}/tutorials"
-  MPS_VALIDATION_DIR="${PROJECT_SOURCE_DIR}/../shared/validation")
+  MPS_VALIDATION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/validation/data")
 
 # One test binary per label; each test case is its own CTest test.
 function(mps_test name label)

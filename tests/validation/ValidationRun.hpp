@@ -26,7 +26,7 @@ TutorialRun runTutorial(const std::string& name, const std::string& controlDictE
 // Runs the case in `dir` and reads its states back.
 TutorialRun runCase(const std::filesystem::path& dir);
 
-// Reads a validation CSV of ../shared/validation (comment lines start with #,
+// Reads a validation CSV of tests/validation/data (comment lines start with #,
 // one header line): the first two columns.
 std::vector<std::pair<double, double>> readValidationTable(const std::string& file);
 
