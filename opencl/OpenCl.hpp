@@ -4,6 +4,7 @@
 #include <memory>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "case/ControlDict.hpp"
 #include "mps/Backend.hpp"
@@ -23,5 +24,13 @@ void listOpenClDevices(std::ostream& out);
 // Throws std::runtime_error with the build log on failure.
 std::unique_ptr<Backend> makeOpenClBackend(const BackendSettings& settings, const StepConstants& constants,
                                            const KernelFeatures& features, std::ostream& log);
+
+// For tests, one device stage alone: the ids of the particles within `radius`
+// of each particle by the device cell list (cells of the model's largest radius)...
+std::vector<std::vector<int>> openClNeighbours(const BackendSettings& settings, const StepConstants& constants,
+                                               const Particles& particles, double radius);
+// ... and the device CG/BiCGSTAB on a given system (`p`: guess in, solution out).
+PressureSolveReport openClSolve(const BackendSettings& settings, const PressureSolverSettings& solver,
+                                const PressureSystem& system, std::vector<double>& p);
 
 }  // namespace mps

@@ -1,241 +1,492 @@
-// The OpenCL backend: the particle state lives on the device in
-// structure-of-arrays buffers of REAL (float or double); a step is one kernel
-// launch and one small read-back (the per-work-group maxima).
+// The OpenCL backend: the whole MPS step on the device. The particle arrays
+// live there in structure-of-arrays buffers, sorted by cell every time the
+// cpu reference rebuilds its cell list; the host uploads the wall motion
+// and reads back one small block a step (fastest speed, first bad particle,
+// the size of the pressure matrix) plus the residual once per solver
+// iteration. Whole state comes back only at write times, probes only near
+// their points.
 
 #include <algorithm>
-#include <chrono>
 #include <climits>
+#include <numeric>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
+#include "DeviceCellList.hpp"
+#include "DevicePressureSolver.hpp"
+#include "DeviceProgram.hpp"
 #include "OpenCl.hpp"
 #include "OpenClDevices.hpp"
+#include "mps/SurfaceDetection.hpp"
 
 namespace mps {
 
 namespace {
 
-template <class Real>
+// Per-particle arrays, in the sorted order of the last neighbour search.
+enum RealArray { X, Y, Z, U, V, W, P, N_STAR, HOME_X, HOME_Y, HOME_Z, REAL_ARRAYS };
+enum IntArray { TYPE, ID, MOTION, SURFACE, INT_ARRAYS };
+
+std::string buildOptions(const StepConstants& k, const KernelFeatures& f, bool isDouble, bool accDouble,
+                         std::size_t workGroup) {
+    const MpsModel& m = k.model;
+    std::ostringstream o;
+    o << "-cl-std=CL1.2 -DREAL=" << (isDouble ? "double" : "float") << " -DDIM=" << k.dimensions
+      << " -DWORK_GROUP=" << workGroup;
+    if (accDouble) o << " -DHAS_FP64";
+    if (f.motion) o << " -DHAS_MOTION";
+    if (m.nu > 0) o << " -DHAS_VISCOSITY";
+    if (m.collision) o << " -DHAS_COLLISION";
+    if (m.kernel == KernelType::Original) o << " -DKERNEL_ORIGINAL";
+    if (m.surface == SurfaceDetectionType::Asymmetry) o << " -DSURFACE_ASYMMETRY";
+    if (m.source == PressureSourceType::Mixed) o << " -DSOURCE_MIXED";
+    if (m.gradient == PressureGradientType::Symmetric) o << " -DGRADIENT_SYMMETRIC";
+    return o.str();
+}
+
+std::vector<std::string> kernelFiles(bool accDouble) {
+    std::vector<std::string> files;
+    if (accDouble) files.push_back("kernels/fp64.cl");
+    for (const char* f : {"mps_common.h", "kernels/grid.cl", "kernels/cells.cl", "kernels/scan.cl", "kernels/mps.cl",
+                          "kernels/ppe.cl", "kernels/linalg.cl", "kernels/check.cl", "kernels/gather.cl"})
+        files.push_back(f);
+    return files;
+}
+
+template <class Real, class Acc>
 class OpenClBackend : public Backend {
 public:
     OpenClBackend(const DeviceChoice& choice, const StepConstants& constants, const KernelFeatures& features,
                   std::ostream& log)
-        : device_(choice.device), constants_(constants), features_(features) {
-        context_ = cl::Context(device_);
-        queue_ = cl::CommandQueue(context_, device_);
-        workGroup_ = std::min<std::size_t>(256, device_.getInfo<CL_DEVICE_MAX_WORK_GROUP_SIZE>());
-        // Only structure goes into defines; case numbers are kernel arguments.
-        std::ostringstream options;
-        options << "-cl-std=CL1.2 -DREAL=" << (isDouble ? "double" : "float") << " -DDIM=" << constants.dimensions
-                << " -DWORK_GROUP=" << workGroup_;
-        if (features.motion) options << " -DHAS_MOTION";
-        std::vector<std::string> sources;
-        if (isDouble) sources.push_back("kernels/fp64.cl");
-        sources.insert(sources.end(), {"mps_common.h", "kernels/advance.cl", "kernels/gather.cl"});
-        auto start = std::chrono::steady_clock::now();
-        program_ = buildProgram(context_, device_, "clMPS step", sources, options.str());
-        advance_ = cl::Kernel(program_, "advanceParticles");
-        gather_ = cl::Kernel(program_, "gatherNear");
-        buildSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        log << "Kernel build: " << buildSeconds_ << " s (" << options.str() << ")\n";
-        description_ = "OpenCL: " + deviceName(device_) + " (" +
+        : k_(constants),
+          features_(features),
+          program_(choice.device, kernelFiles(isAccDouble),
+                   buildOptions(constants, features, isDouble, isAccDouble, workGroupFor(choice.device)),
+                   workGroupFor(choice.device)) {
+        if (constants.model.spacing <= 0) throw std::logic_error("the OpenCL backend needs an MPS model");
+        log << "Kernel build: " << program_.buildSeconds << " s ("
+            << buildOptions(constants, features, isDouble, isAccDouble, program_.workGroup) << ")\n";
+        description_ = "OpenCL: " + deviceName(choice.device) + " (" +
                        choice.platform.getInfo<CL_PLATFORM_NAME>().c_str() + "), " +
-                       (isDouble ? "double" : "single");
+                       (isDouble ? "double" : isAccDouble ? "single (sums in double)" : "single");
     }
 
     std::string description() const override { return description_; }
 
-    void setState(const Particles& particles) override {
-        count_ = particles.size();
-        types_ = particles.type;
-        auto upload = [&](const std::vector<double>& values) {
-            std::vector<Real> converted(values.begin(), values.end());
-            return cl::Buffer(context_, CL_MEM_READ_WRITE | CL_MEM_COPY_HOST_PTR,
-                              std::max<std::size_t>(1, converted.size()) * sizeof(Real),
-                              converted.empty() ? nullptr : converted.data());
-        };
-        auto uploadInts = [&](const std::vector<std::int32_t>& values) {
-            std::vector<cl_int> copy(values.begin(), values.end());
-            copy.resize(std::max<std::size_t>(1, copy.size()));
-            return cl::Buffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, copy.size() * sizeof(cl_int),
-                              copy.data());
-        };
-        const std::vector<double>* fields[6] = {&particles.x, &particles.y, &particles.z,
-                                                &particles.u, &particles.v, &particles.w};
-        for (int k = 0; k < 6; ++k) {
-            state_[k] = upload(*fields[k]);
-            good_[k] = upload(*fields[k]);
+    void setState(const Particles& s) override {
+        count_ = s.size();
+        types_ = s.type;
+        const std::vector<double>* reals[REAL_ARRAYS] = {&s.x, &s.y, &s.z, &s.u, &s.v, &s.w, &s.p, nullptr,
+                                                         &s.homeX, &s.homeY, &s.homeZ};
+        for (int a = 0; a < REAL_ARRAYS; ++a) {
+            real_[a] = program_.buffer<Real>(count_);
+            next_[a] = program_.buffer<Real>(count_);
+            good_[a] = program_.buffer<Real>(count_);
+            if (reals[a]) program_.write(real_[a], std::vector<Real>(reals[a]->begin(), reals[a]->end()));
         }
-        pressure_ = upload(particles.p);
-        goodPressure_ = upload(particles.p);
-        type_ = uploadInts(particles.type);
-        if (features_.motion) {
-            motion_ = uploadInts(particles.motion);
-            home_[0] = upload(particles.homeX);
-            home_[1] = upload(particles.homeY);
-            home_[2] = upload(particles.homeZ);
+        const std::vector<std::int32_t> zeros(count_, 0);
+        const std::vector<std::int32_t>* ints[INT_ARRAYS] = {&s.type, &s.id, &s.motion, &zeros};
+        for (int a = 0; a < INT_ARRAYS; ++a) {
+            int_[a] = program_.buffer<cl_int>(count_);
+            nextInt_[a] = program_.buffer<cl_int>(count_);
+            goodInt_[a] = program_.buffer<cl_int>(count_);
+            program_.write(int_[a], std::vector<cl_int>(ints[a]->begin(), ints[a]->end()));
         }
-        groups_ = std::max<std::size_t>(1, (count_ + workGroup_ - 1) / workGroup_);
-        groupSpeed_ = cl::Buffer(context_, CL_MEM_WRITE_ONLY, groups_ * sizeof(Real));
-        groupBad_ = cl::Buffer(context_, CL_MEM_WRITE_ONLY, groups_ * sizeof(cl_int));
+        cells_.emplace(program_, count_, k_.domainMin, k_.domainMax, k_.model.largestRadius(), k_.dimensions);
+        for (cl::Buffer* b : {&du_[0], &du_[1], &du_[2], &source_, &rhs_}) *b = program_.buffer<Real>(count_);
+        for (cl::Buffer* b : {&diagonalAt_, &equationRow_, &reached_}) *b = program_.buffer<cl_int>(count_);
+        rowCount_ = program_.buffer<cl_int>(count_ + 1);
+        program_.fill(rowCount_, cl_int(0), count_ + 1);
+        csr_.rowStart = program_.buffer<cl_int>(count_ + 1);
+        flag_ = program_.buffer<cl_int>(1);
+        groups_ = program_.groupsFor(count_);
+        groupSpeed_ = program_.buffer<Real>(groups_);
+        groupBad_ = program_.buffer<cl_int>(groups_);
+        solver_.emplace(program_, k_.model.solver, count_);
+        if (count_ == 0) return;
+        sortByCell();
+        numberDensity();
+        program_.queue.finish();
     }
 
-    void getState(Particles& particles) override {
-        std::vector<double>* fields[6] = {&particles.x, &particles.y, &particles.z,
-                                          &particles.u, &particles.v, &particles.w};
-        std::vector<Real> buffer(count_);
-        for (int k = 0; k < 6; ++k) {
-            if (count_ > 0) queue_.enqueueReadBuffer(state_[k], CL_TRUE, 0, count_ * sizeof(Real), buffer.data());
-            fields[k]->assign(buffer.begin(), buffer.end());
+    void getState(Particles& s) override {
+        const std::vector<cl_int> id = program_.read<cl_int>(int_[ID], count_);
+        std::vector<double>* fields[] = {&s.x, &s.y, &s.z, &s.u, &s.v, &s.w, &s.p, &s.n};
+        for (int a = X; a <= N_STAR; ++a) {
+            const std::vector<Real> values = program_.read<Real>(real_[a], count_);
+            fields[a]->assign(count_, 0.0);
+            const double scale = a == N_STAR ? 1 / k_.model.n0NumberDensity : 1;
+            for (std::size_t i = 0; i < count_; ++i) (*fields[a])[id[i]] = values[i] * scale;
         }
-        if (count_ > 0) queue_.enqueueReadBuffer(pressure_, CL_TRUE, 0, count_ * sizeof(Real), buffer.data());
-        particles.p.assign(buffer.begin(), buffer.end());
-        particles.n.assign(count_, 0.0);  // number density and surface come with the MPS kernels
-        particles.surface.assign(count_, 0);
+        const std::vector<cl_int> surface = program_.read<cl_int>(int_[SURFACE], count_);
+        s.surface.assign(count_, 0);
+        for (std::size_t i = 0; i < count_; ++i) s.surface[id[i]] = surface[i];
     }
 
-    std::vector<std::vector<ParticleSample>> gather(const SampleQuery& query) override {
-        const std::size_t points = query.points.size();
-        std::vector<std::vector<ParticleSample>> found(points);
-        if (count_ == 0 || points == 0) return found;
-        std::vector<Real> xyz;
-        for (const auto& point : query.points)
-            for (double v : point) xyz.push_back(static_cast<Real>(v));
-        cl::Buffer pointBuffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, xyz.size() * sizeof(Real),
-                               xyz.data());
-        std::vector<cl_int> counts(points);
-        for (;;) {
-            if (slotIndex_.get() == nullptr || slotPoints_ < points) {
-                slotPoints_ = points;
-                slotCount_ = cl::Buffer(context_, CL_MEM_READ_WRITE, points * sizeof(cl_int));
-                slotIndex_ = cl::Buffer(context_, CL_MEM_READ_WRITE, points * slotCapacity_ * sizeof(cl_int));
-                slotData_ = cl::Buffer(context_, CL_MEM_READ_WRITE, 4 * points * slotCapacity_ * sizeof(Real));
-            }
-            queue_.enqueueFillBuffer(slotCount_, cl_int(0), 0, points * sizeof(cl_int));
-            cl_uint a = 0;
-            gather_.setArg(a++, static_cast<cl_int>(count_));
-            for (int k = 0; k < 3; ++k) gather_.setArg(a++, state_[k]);
-            gather_.setArg(a++, pressure_);
-            gather_.setArg(a++, static_cast<cl_int>(points));
-            gather_.setArg(a++, pointBuffer);
-            gather_.setArg(a++, static_cast<Real>(query.radius * query.radius));
-            gather_.setArg(a++, static_cast<cl_int>(query.horizontal ? 1 : 0));
-            gather_.setArg(a++, static_cast<cl_int>(slotCapacity_));
-            gather_.setArg(a++, slotCount_);
-            gather_.setArg(a++, slotIndex_);
-            gather_.setArg(a++, slotData_);
-            queue_.enqueueNDRangeKernel(gather_, cl::NullRange, cl::NDRange(groups_ * workGroup_),
-                                        cl::NDRange(workGroup_));
-            queue_.enqueueReadBuffer(slotCount_, CL_TRUE, 0, points * sizeof(cl_int), counts.data());
-            const std::size_t most = static_cast<std::size_t>(*std::max_element(counts.begin(), counts.end()));
-            if (most <= slotCapacity_) break;
-            slotCapacity_ = 2 * most;  // too many for the slots: grow them and gather again
-            slotIndex_ = cl::Buffer();
-        }
-        std::vector<cl_int> indices(points * slotCapacity_);
-        std::vector<Real> data(4 * points * slotCapacity_);
-        queue_.enqueueReadBuffer(slotIndex_, CL_FALSE, 0, indices.size() * sizeof(cl_int), indices.data());
-        queue_.enqueueReadBuffer(slotData_, CL_TRUE, 0, data.size() * sizeof(Real), data.data());
-        for (std::size_t q = 0; q < points; ++q) {
-            for (int s = 0; s < counts[q]; ++s) {
-                const std::size_t k = q * slotCapacity_ + static_cast<std::size_t>(s);
-                const cl_int i = indices[k];
-                found[q].push_back({i, types_[static_cast<std::size_t>(i)], data[4 * k], data[4 * k + 1],
-                                    data[4 * k + 2], data[4 * k + 3]});
-            }
-            // Atomics left them in any order.
-            std::sort(found[q].begin(), found[q].end(),
-                      [](const ParticleSample& a, const ParticleSample& b) { return a.index < b.index; });
-        }
-        return found;
-    }
+    std::vector<std::vector<ParticleSample>> gather(const SampleQuery& query) override;
 
-    StepReport advance(double dt, const std::vector<MotionState>& motions) override {
-        StepReport report;
-        if (count_ == 0) return report;
-        if (features_.motion) {
-            motionHost_.clear();
-            for (const auto& m : motions)
-                for (double value : {m.offset[0], m.offset[1], m.offset[2], m.velocity[0], m.velocity[1],
-                                     m.velocity[2]})
-                    motionHost_.push_back(static_cast<Real>(value));
-            if (motionState_.get() == nullptr)
-                motionState_ = cl::Buffer(context_, CL_MEM_READ_ONLY, motionHost_.size() * sizeof(Real));
-            queue_.enqueueWriteBuffer(motionState_, CL_FALSE, 0, motionHost_.size() * sizeof(Real),
-                                      motionHost_.data());
-        }
-        cl_uint a = 0;
-        advance_.setArg(a++, static_cast<cl_int>(count_));
-        for (auto& b : state_) advance_.setArg(a++, b);
-        advance_.setArg(a++, type_);
-        if (features_.motion) {
-            advance_.setArg(a++, motion_);
-            for (auto& b : home_) advance_.setArg(a++, b);
-            advance_.setArg(a++, motionState_);
-        }
-        advance_.setArg(a++, static_cast<Real>(dt));
-        for (int k = 0; k < 3; ++k) advance_.setArg(a++, static_cast<Real>(constants_.gravity[k]));
-        for (int k = 0; k < 3; ++k) advance_.setArg(a++, static_cast<Real>(constants_.domainMin[k]));
-        for (int k = 0; k < 3; ++k) advance_.setArg(a++, static_cast<Real>(constants_.domainMax[k]));
-        advance_.setArg(a++, groupSpeed_);
-        advance_.setArg(a++, groupBad_);
-        queue_.enqueueNDRangeKernel(advance_, cl::NullRange, cl::NDRange(groups_ * workGroup_),
-                                    cl::NDRange(workGroup_));
+    StepReport advance(double dt, const std::vector<MotionState>& motions) override;
 
-        std::vector<Real> speeds(groups_);
-        std::vector<cl_int> bads(groups_);
-        queue_.enqueueReadBuffer(groupSpeed_, CL_FALSE, 0, groups_ * sizeof(Real), speeds.data());
-        queue_.enqueueReadBuffer(groupBad_, CL_TRUE, 0, groups_ * sizeof(cl_int), bads.data());
-        report.maxFluidSpeed = *std::max_element(speeds.begin(), speeds.end());
-        const cl_int bad = *std::min_element(bads.begin(), bads.end());
-        report.badParticle = bad == INT_MAX ? -1 : bad;
-        return report;
-    }
+    void keepGoodState() override { copyArrays(real_, int_, good_, goodInt_); }
+    void restoreGoodState() override { copyArrays(good_, goodInt_, real_, int_); }
 
-    void keepGoodState() override { copyAll(state_, pressure_, good_, goodPressure_); }
-    void restoreGoodState() override { copyAll(good_, goodPressure_, state_, pressure_); }
+    const PhaseTimers* stepPhases() const override { return &phases_; }
+
+    PressureSystem lastPressureSystem() override;
 
 private:
     static constexpr bool isDouble = sizeof(Real) == sizeof(double);
+    static constexpr bool isAccDouble = sizeof(Acc) == sizeof(double);
 
-    void copyAll(cl::Buffer (&from)[6], cl::Buffer& fromP, cl::Buffer (&to)[6], cl::Buffer& toP) {
-        if (count_ == 0) return;
-        for (int k = 0; k < 6; ++k) queue_.enqueueCopyBuffer(from[k], to[k], 0, 0, count_ * sizeof(Real));
-        queue_.enqueueCopyBuffer(fromP, toP, 0, 0, count_ * sizeof(Real));
-        queue_.finish();
+    static std::size_t workGroupFor(const cl::Device& d) {
+        return std::min<std::size_t>(256, d.getInfo<CL_DEVICE_MAX_WORK_GROUP_SIZE>());
+    }
+    Real real(double v) const { return static_cast<Real>(v); }
+    cl_int n() const { return static_cast<cl_int>(count_); }
+
+    // Sorts by cell at the current positions and reorders every array.
+    void sortByCell() {
+        cells_->sort(real_[X], real_[Y], real_[Z], int_[ID]);
+        for (int a = 0; a < REAL_ARRAYS; ++a) {
+            if (a >= HOME_X && !features_.motion) continue;
+            program_.run("gatherReal", count_, n(), cells_->order, real_[a], next_[a]);
+            std::swap(real_[a], next_[a]);
+        }
+        for (int a = 0; a < INT_ARRAYS; ++a) {
+            if (a == MOTION && !features_.motion) continue;
+            program_.run("gatherInt", count_, n(), cells_->order, int_[a], nextInt_[a]);
+            std::swap(int_[a], nextInt_[a]);
+        }
     }
 
-    cl::Device device_;
-    StepConstants constants_;
+    void swapMotionArrays() {
+        for (int a = X; a <= W; ++a) std::swap(real_[a], next_[a]);
+    }
+
+    void numberDensity() {
+        const MpsModel& m = k_.model;
+        program_.run("numberDensity", count_, n(), real_[X], real_[Y], real_[Z], int_[TYPE], cells_->grid,
+                     real(m.reNumberDensity), real(m.n0NumberDensity), real(m.beta), real(sparseNumberDensity),
+                     real(m.alpha * m.F0), real_[N_STAR], int_[SURFACE]);
+    }
+
+    void assemblePressureEquation(double dt);
+    void copyArrays(cl::Buffer (&fromReal)[REAL_ARRAYS], cl::Buffer (&fromInt)[INT_ARRAYS],
+                    cl::Buffer (&toReal)[REAL_ARRAYS], cl::Buffer (&toInt)[INT_ARRAYS]) {
+        if (count_ == 0) return;
+        for (int a = 0; a < REAL_ARRAYS; ++a)
+            program_.queue.enqueueCopyBuffer(fromReal[a], toReal[a], 0, 0, count_ * sizeof(Real));
+        for (int a = 0; a < INT_ARRAYS; ++a)
+            program_.queue.enqueueCopyBuffer(fromInt[a], toInt[a], 0, 0, count_ * sizeof(cl_int));
+    }
+
+    StepConstants k_;
     KernelFeatures features_;
-    cl::Context context_;
-    cl::CommandQueue queue_;
-    cl::Program program_;
-    cl::Kernel advance_, gather_;
-    std::size_t workGroup_ = 256, count_ = 0, groups_ = 1;
-    double buildSeconds_ = 0;
+    DeviceProgram program_;
     std::string description_;
-    std::vector<std::int32_t> types_;  // fixed for the run: gather() reports them from here
-    cl::Buffer state_[6], good_[6];   // x y z u v w
-    cl::Buffer pressure_, goodPressure_, home_[3], type_, motion_, motionState_, groupSpeed_, groupBad_;
+    std::size_t count_ = 0, groups_ = 1, capacity_ = 0;
+    std::vector<std::int32_t> types_;  // by id, fixed for the run
+    cl::Buffer real_[REAL_ARRAYS], next_[REAL_ARRAYS], good_[REAL_ARRAYS];
+    cl::Buffer int_[INT_ARRAYS], nextInt_[INT_ARRAYS], goodInt_[INT_ARRAYS];
+    std::optional<DeviceCellList<Real>> cells_;
+    cl::Buffer du_[3], source_, rhs_, rowCount_, diagonalAt_, equationRow_, reached_, flag_;
+    DeviceCsr csr_;
+    DeviceScan rowScan_;
+    std::optional<DevicePressureSolver<Real, Acc>> solver_;
+    cl::Buffer motionState_, groupSpeed_, groupBad_;
+    std::vector<Real> motionHost_;
     cl::Buffer slotCount_, slotIndex_, slotData_;  // gather(): per point, how many found, which, and their x y z p
     std::size_t slotPoints_ = 0, slotCapacity_ = 1024;
-    std::vector<Real> motionHost_;
+    PhaseTimers phases_;
 };
 
+template <class Real, class Acc>
+StepReport OpenClBackend<Real, Acc>::advance(double dt, const std::vector<MotionState>& motions) {
+    StepReport report;
+    if (count_ == 0) return report;
+    const MpsModel& m = k_.model;
+    if (features_.motion) {
+        motionHost_.clear();
+        for (const auto& ms : motions)
+            for (double value : {ms.offset[0], ms.offset[1], ms.offset[2], ms.velocity[0], ms.velocity[1],
+                                 ms.velocity[2]})
+                motionHost_.push_back(real(value));
+        if (motionState_.get() == nullptr) motionState_ = program_.buffer<Real>(motionHost_.size());
+        program_.queue.enqueueWriteBuffer(motionState_, CL_FALSE, 0, motionHost_.size() * sizeof(Real),
+                                          motionHost_.data());
+    }
+    {
+        PhaseTimers::Scope scope(phases_, "neighbour search");
+        sortByCell();
+    }
+    {
+        PhaseTimers::Scope scope(phases_, "explicit step");
+        const double viscosity = m.nu * 2 * k_.dimensions / (m.n0Laplacian * m.lambda);
+        if (features_.motion)
+            program_.run("explicitStep", count_, n(), real_[X], real_[Y], real_[Z], real_[U], real_[V], real_[W],
+                         int_[TYPE], int_[MOTION], real_[HOME_X], real_[HOME_Y], real_[HOME_Z], motionState_,
+                         cells_->grid, real(dt), real(k_.gravity[0]), real(k_.gravity[1]), real(k_.gravity[2]),
+                         real(viscosity), real(m.reLaplacian), next_[X], next_[Y], next_[Z], next_[U], next_[V],
+                         next_[W]);
+        else
+            program_.run("explicitStep", count_, n(), real_[X], real_[Y], real_[Z], real_[U], real_[V], real_[W],
+                         int_[TYPE], cells_->grid, real(dt), real(k_.gravity[0]), real(k_.gravity[1]),
+                         real(k_.gravity[2]), real(viscosity), real(m.reLaplacian), next_[X], next_[Y], next_[Z],
+                         next_[U], next_[V], next_[W]);
+        swapMotionArrays();
+        program_.queue.finish();
+    }
+    if (m.collision) {
+        PhaseTimers::Scope scope(phases_, "collision");
+        sortByCell();
+        program_.run("collide", count_, n(), real_[X], real_[Y], real_[Z], real_[U], real_[V], real_[W], int_[TYPE],
+                     cells_->grid, real(m.collisionDistance), real((1 + m.collisionCoefficient) * 0.5), du_[0],
+                     du_[1], du_[2]);
+        program_.run("applyVelocityChange", count_, n(), real(dt), du_[0], du_[1], du_[2], real_[X], real_[Y],
+                     real_[Z], real_[U], real_[V], real_[W]);
+        program_.queue.finish();
+    }
+    {
+        PhaseTimers::Scope scope(phases_, "neighbour search");
+        sortByCell();
+        program_.queue.finish();
+    }
+    {
+        PhaseTimers::Scope scope(phases_, "number density, surface");
+        numberDensity();
+        program_.queue.finish();
+    }
+    {
+        PhaseTimers::Scope scope(phases_, "PPE assembly");
+        assemblePressureEquation(dt);
+        program_.queue.finish();
+    }
+    {
+        PhaseTimers::Scope scope(phases_, "PPE solve");
+        // The guess is the last pressure, zero on p = 0 rows (as on the cpu).
+        report.pressure = solver_->solve(csr_, rhs_, real_[P]);
+        if (m.clampNegativePressure) program_.run("clampNegative", count_, n(), real_[P]);
+        program_.queue.finish();
+    }
+    PhaseTimers::Scope scope(phases_, "correction");
+    program_.run("correctByPressure", count_, n(), real_[X], real_[Y], real_[Z], real_[U], real_[V], real_[W],
+                 real_[P], int_[TYPE], cells_->grid, real(m.reGradient),
+                 real(-dt / m.rho * k_.dimensions / m.n0Gradient), real(dt), next_[X], next_[Y], next_[Z], next_[U],
+                 next_[V], next_[W]);
+    swapMotionArrays();
+    program_.run("checkStep", count_, n(), real_[X], real_[Y], real_[Z], real_[U], real_[V], real_[W], int_[TYPE],
+                 int_[ID], real(k_.domainMin[0]), real(k_.domainMin[1]), real(k_.domainMin[2]),
+                 real(k_.domainMax[0]), real(k_.domainMax[1]), real(k_.domainMax[2]), groupSpeed_, groupBad_);
+    const std::vector<Real> speeds = program_.read<Real>(groupSpeed_, groups_);
+    const std::vector<cl_int> bads = program_.read<cl_int>(groupBad_, groups_);
+    report.maxFluidSpeed = *std::max_element(speeds.begin(), speeds.end());
+    const cl_int bad = *std::min_element(bads.begin(), bads.end());
+    report.badParticle = bad == INT_MAX ? -1 : bad;
+    return report;
+}
+
+template <class Real, class Acc>
+void OpenClBackend<Real, Acc>::assemblePressureEquation(double dt) {
+    const MpsModel& m = k_.model;
+    program_.run("pressureSource", count_, n(), real_[X], real_[Y], real_[Z], real_[U], real_[V], real_[W],
+                 int_[TYPE], cells_->grid, real_[N_STAR], real(m.n0NumberDensity), real(-m.rho / (dt * dt)),
+                 real((1 - m.gamma) * m.rho / dt * k_.dimensions / m.n0Gradient), real(m.gamma), real(m.reGradient),
+                 source_);
+    program_.run("rowCounts", count_, n(), real_[X], real_[Y], real_[Z], int_[TYPE], int_[SURFACE], cells_->grid,
+                 real(m.reLaplacian), rowCount_);
+    rowScan_.exclusive(program_, rowCount_, csr_.rowStart, count_ + 1);
+    cl_int entries = 0;
+    program_.queue.enqueueReadBuffer(csr_.rowStart, CL_TRUE, count_ * sizeof(cl_int), sizeof(cl_int), &entries);
+    if (static_cast<std::size_t>(entries) > capacity_) {  // grows by a quarter, so it settles quickly
+        capacity_ = static_cast<std::size_t>(entries) + static_cast<std::size_t>(entries) / 4;
+        csr_.column = program_.buffer<cl_int>(capacity_);
+        csr_.value = program_.buffer<Real>(capacity_);
+    }
+    csr_.diagonalAt = diagonalAt_;
+    program_.run("fillRows", count_, n(), real_[X], real_[Y], real_[Z], int_[TYPE], int_[SURFACE], cells_->grid,
+                 real(m.reLaplacian), real(2.0 * k_.dimensions / (m.n0Laplacian * m.lambda)), source_,
+                 csr_.rowStart, csr_.column, csr_.value, diagonalAt_, rhs_, equationRow_);
+    // Rows cut off from the surface: spread the reach until it stops growing (checked every 4 sweeps).
+    program_.run("seedReached", count_, n(), csr_.rowStart, csr_.value, diagonalAt_, equationRow_, reached_);
+    for (cl_int changed = 1; changed;) {
+        program_.fill(flag_, cl_int(0), 1);
+        for (int sweep = 0; sweep < 4; ++sweep)
+            program_.run("spreadReached", count_, n(), csr_.rowStart, csr_.column, reached_, flag_);
+        changed = program_.read<cl_int>(flag_, 1)[0];
+    }
+    program_.fill(flag_, cl_int(0), 1);
+    program_.run("doubleUnreached", count_, n(), reached_, diagonalAt_, csr_.value, flag_);
+}
+
+template <class Real, class Acc>
+PressureSystem OpenClBackend<Real, Acc>::lastPressureSystem() {
+    PressureSystem sys;
+    const std::vector<cl_int> id = program_.read<cl_int>(int_[ID], count_);
+    const std::vector<cl_int> rowStart = program_.read<cl_int>(csr_.rowStart, count_ + 1);
+    const std::vector<cl_int> column = program_.read<cl_int>(csr_.column, rowStart.back());
+    const std::vector<Real> value = program_.read<Real>(csr_.value, rowStart.back());
+    const std::vector<Real> rhs = program_.read<Real>(rhs_, count_);
+    const std::vector<cl_int> equation = program_.read<cl_int>(equationRow_, count_);
+    // Rows and columns by id, columns ascending, as the cpu reference has them.
+    std::vector<std::size_t> rowOf(count_);
+    for (std::size_t i = 0; i < count_; ++i) rowOf[id[i]] = i;
+    sys.rowStart.push_back(0);
+    sys.rhs.resize(count_);
+    sys.inEquation.resize(count_);
+    std::vector<std::pair<int, double>> row;
+    for (std::size_t r = 0; r < count_; ++r) {
+        const std::size_t i = rowOf[r];
+        row.clear();
+        for (int e = rowStart[i]; e < rowStart[i + 1]; ++e) row.emplace_back(id[column[e]], value[e]);
+        std::sort(row.begin(), row.end());
+        for (const auto& [j, a] : row) {
+            sys.column.push_back(j);
+            sys.value.push_back(a);
+        }
+        sys.rowStart.push_back(static_cast<int>(sys.column.size()));
+        sys.rhs[r] = rhs[i];
+        sys.inEquation[r] = equation[i];
+    }
+    return sys;
+}
+
+template <class Real, class Acc>
+std::vector<std::vector<ParticleSample>> OpenClBackend<Real, Acc>::gather(const SampleQuery& query) {
+    const std::size_t points = query.points.size();
+    std::vector<std::vector<ParticleSample>> found(points);
+    if (count_ == 0 || points == 0) return found;
+    std::vector<Real> xyz;
+    for (const auto& point : query.points)
+        for (double v : point) xyz.push_back(real(v));
+    cl::Buffer pointBuffer = program_.buffer<Real>(xyz.size());
+    program_.write(pointBuffer, xyz);
+    std::vector<cl_int> counts;
+    for (;;) {
+        if (slotIndex_.get() == nullptr || slotPoints_ < points) {
+            slotPoints_ = points;
+            slotCount_ = program_.buffer<cl_int>(points);
+            slotIndex_ = program_.buffer<cl_int>(points * slotCapacity_);
+            slotData_ = program_.buffer<Real>(4 * points * slotCapacity_);
+        }
+        program_.fill(slotCount_, cl_int(0), points);
+        program_.run("gatherNear", count_, n(), real_[X], real_[Y], real_[Z], real_[P], int_[ID],
+                     static_cast<cl_int>(points), pointBuffer, real(query.radius * query.radius),
+                     static_cast<cl_int>(query.horizontal ? 1 : 0), static_cast<cl_int>(slotCapacity_), slotCount_,
+                     slotIndex_, slotData_);
+        counts = program_.read<cl_int>(slotCount_, points);
+        const std::size_t most = static_cast<std::size_t>(*std::max_element(counts.begin(), counts.end()));
+        if (most <= slotCapacity_) break;
+        slotCapacity_ = 2 * most;  // too many for the slots: grow them and gather again
+        slotIndex_ = cl::Buffer();
+    }
+    const std::vector<cl_int> indices = program_.read<cl_int>(slotIndex_, points * slotCapacity_);
+    const std::vector<Real> data = program_.read<Real>(slotData_, 4 * points * slotCapacity_);
+    for (std::size_t q = 0; q < points; ++q) {
+        for (int s = 0; s < counts[q]; ++s) {
+            const std::size_t k = q * slotCapacity_ + static_cast<std::size_t>(s);
+            const cl_int i = indices[k];
+            found[q].push_back({i, types_[static_cast<std::size_t>(i)], data[4 * k], data[4 * k + 1],
+                                data[4 * k + 2], data[4 * k + 3]});
+        }
+        // Atomics left them in any order.
+        std::sort(found[q].begin(), found[q].end(),
+                  [](const ParticleSample& a, const ParticleSample& b) { return a.index < b.index; });
+    }
+    return found;
+}
+
+// Test entry points: one device stage alone on given input.
+template <class Real, class Acc>
+std::vector<std::vector<int>> neighboursOnDevice(const DeviceChoice& choice, const StepConstants& k,
+                                                 const Particles& s, double radius) {
+    const std::size_t wg = std::min<std::size_t>(256, choice.device.getInfo<CL_DEVICE_MAX_WORK_GROUP_SIZE>());
+    DeviceProgram program(choice.device, kernelFiles(sizeof(Acc) == 8), buildOptions(k, {}, sizeof(Real) == 8,
+                                                                                       sizeof(Acc) == 8, wg), wg);
+    const std::size_t n = s.size();
+    cl::Buffer xyz[3], id = program.buffer<cl_int>(n), sorted[3], sortedId = program.buffer<cl_int>(n);
+    const std::vector<double>* coords[3] = {&s.x, &s.y, &s.z};
+    for (int a = 0; a < 3; ++a) {
+        xyz[a] = program.buffer<Real>(n);
+        sorted[a] = program.buffer<Real>(n);
+        program.write(xyz[a], std::vector<Real>(coords[a]->begin(), coords[a]->end()));
+    }
+    program.write(id, std::vector<cl_int>(s.id.begin(), s.id.end()));
+    DeviceCellList<Real> cells(program, n, k.domainMin, k.domainMax, k.model.largestRadius(), k.dimensions);
+    cells.sort(xyz[0], xyz[1], xyz[2], id);
+    for (int a = 0; a < 3; ++a) program.run("gatherReal", n, static_cast<cl_int>(n), cells.order, xyz[a], sorted[a]);
+    program.run("gatherInt", n, static_cast<cl_int>(n), cells.order, id, sortedId);
+    for (cl_int capacity = 64;; capacity *= 2) {
+        cl::Buffer found = program.buffer<cl_int>(n), ids = program.buffer<cl_int>(n * capacity);
+        program.run("listNeighbours", n, static_cast<cl_int>(n), sorted[0], sorted[1], sorted[2], sortedId,
+                    cells.grid, static_cast<Real>(radius), capacity, found, ids);
+        const std::vector<cl_int> counts = program.read<cl_int>(found, n);
+        if (*std::max_element(counts.begin(), counts.end()) > capacity) continue;
+        const std::vector<cl_int> all = program.read<cl_int>(ids, n * capacity);
+        std::vector<std::vector<int>> sets(n);
+        for (std::size_t i = 0; i < n; ++i) sets[i].assign(all.begin() + i * capacity, all.begin() + i * capacity + counts[i]);
+        return sets;
+    }
+}
+
+template <class Real, class Acc>
+PressureSolveReport solveOnDevice(const DeviceChoice& choice, const PressureSolverSettings& settings,
+                                  const PressureSystem& sys, std::vector<double>& p) {
+    const std::size_t wg = std::min<std::size_t>(256, choice.device.getInfo<CL_DEVICE_MAX_WORK_GROUP_SIZE>());
+    StepConstants k;
+    k.model.spacing = 1;
+    DeviceProgram program(choice.device, kernelFiles(sizeof(Acc) == 8),
+                          buildOptions(k, {}, sizeof(Real) == 8, sizeof(Acc) == 8, wg), wg);
+    const std::size_t n = sys.rows();
+    std::vector<cl_int> diagonalAt(n, 0);
+    for (std::size_t i = 0; i < n; ++i)
+        for (int e = sys.rowStart[i]; e < sys.rowStart[i + 1]; ++e)
+            if (sys.column[e] == static_cast<int>(i)) diagonalAt[i] = e;
+    DeviceCsr A{program.buffer<cl_int>(n + 1), program.buffer<cl_int>(sys.column.size()),
+                program.buffer<Real>(sys.value.size()), program.buffer<cl_int>(n)};
+    program.write(A.rowStart, std::vector<cl_int>(sys.rowStart.begin(), sys.rowStart.end()));
+    program.write(A.column, std::vector<cl_int>(sys.column.begin(), sys.column.end()));
+    program.write(A.value, std::vector<Real>(sys.value.begin(), sys.value.end()));
+    program.write(A.diagonalAt, diagonalAt);
+    cl::Buffer b = program.buffer<Real>(n), x = program.buffer<Real>(n);
+    program.write(b, std::vector<Real>(sys.rhs.begin(), sys.rhs.end()));
+    program.write(x, std::vector<Real>(p.begin(), p.end()));
+    DevicePressureSolver<Real, Acc> solver(program, settings, n);
+    const PressureSolveReport report = solver.solve(A, b, x);
+    const std::vector<Real> solution = program.read<Real>(x, n);
+    p.assign(solution.begin(), solution.end());
+    return report;
+}
+
 }  // namespace
+
+std::vector<std::vector<int>> openClNeighbours(const BackendSettings& settings, const StepConstants& constants,
+                                               const Particles& particles, double radius) {
+    const DeviceChoice choice = chooseDevice(settings);
+    if (settings.precision == "double") return neighboursOnDevice<double, double>(choice, constants, particles, radius);
+    return neighboursOnDevice<float, double>(choice, constants, particles, radius);
+}
+
+PressureSolveReport openClSolve(const BackendSettings& settings, const PressureSolverSettings& solver,
+                                const PressureSystem& system, std::vector<double>& p) {
+    const DeviceChoice choice = chooseDevice(settings);
+    if (settings.precision == "double") return solveOnDevice<double, double>(choice, solver, system, p);
+    return solveOnDevice<float, double>(choice, solver, system, p);
+}
 
 std::unique_ptr<Backend> makeOpenClBackend(const BackendSettings& settings, const StepConstants& constants,
                                            const KernelFeatures& features, std::ostream& log) {
     try {
         DeviceChoice choice = chooseDevice(settings);
+        const bool fp64 = supportsDouble(choice.device);
         if (settings.precision == "double") {
-            if (!supportsDouble(choice.device))
+            if (!fp64)
                 throw std::runtime_error("OpenCL device '" + deviceName(choice.device) +
                                          "' has no double precision (cl_khr_fp64); use -precision single");
-            return std::make_unique<OpenClBackend<double>>(choice, constants, features, log);
+            return std::make_unique<OpenClBackend<double, double>>(choice, constants, features, log);
         }
-        return std::make_unique<OpenClBackend<float>>(choice, constants, features, log);
+        if (fp64) return std::make_unique<OpenClBackend<float, double>>(choice, constants, features, log);
+        return std::make_unique<OpenClBackend<float, float>>(choice, constants, features, log);
     } catch (const cl::Error& e) {
         throw std::runtime_error(std::string("OpenCL error in ") + e.what() + " (code " + std::to_string(e.err()) +
                                  ")");

@@ -10,6 +10,7 @@
 #include "io/PhaseTimers.hpp"
 #include "mps/MpsModel.hpp"
 #include "mps/ParticleSampler.hpp"
+#include "mps/PressureSystem.hpp"
 #include "particles/Particles.hpp"
 
 namespace mps {
@@ -67,6 +68,10 @@ public:
 
     // Time per phase of the step, where the backend measures it (else null).
     virtual const PhaseTimers* stepPhases() const { return nullptr; }
+
+    // The last step's pressure system, rows and columns by particle id
+    // (generation index), columns ascending: for tests and diagnostics.
+    virtual PressureSystem lastPressureSystem() { return {}; }
 };
 
 }  // namespace mps

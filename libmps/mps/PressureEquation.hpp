@@ -16,25 +16,11 @@
 #include <vector>
 
 #include "mps/Backend.hpp"
+#include "mps/PressureSystem.hpp"
 #include "mps/NeighbourList.hpp"
 
 namespace mps {
 
-struct PressureSystem {
-    std::vector<int> rowStart;  // CSR, columns ascending within a row
-    std::vector<int> column;
-    std::vector<double> value;
-    std::vector<double> rhs;
-    std::vector<std::int32_t> inEquation;  // 1 for rows of the Laplacian, 0 for p = 0 rows
-    std::size_t unconnectedRows = 0;       // rows whose diagonal was doubled
-
-    std::size_t rows() const { return rhs.size(); }
-
-    // Scratch space, kept so that assembling allocates nothing once a run has settled.
-    std::vector<std::pair<int, double>> rowScratch;
-    std::vector<std::int32_t> reached;
-    std::vector<int> front;
-};
 
 void assemblePressureEquation(const StepConstants& k, const NeighbourList& neighbours, const Particles& s,
                               const std::vector<std::int32_t>& surface, const std::vector<double>& source,

@@ -41,6 +41,7 @@ public:
     // The state and the last step's pressure system, for tests.
     const Particles& state() const { return state_; }
     const PressureSystem& pressureSystem() const { return system_; }
+    PressureSystem lastPressureSystem() override { return system_; }
 
 private:
     bool hasModel() const { return constants_.model.spacing > 0; }

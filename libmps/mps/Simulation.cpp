@@ -110,11 +110,7 @@ void Run::start(const BackendFactory& makeBackend) {
                          std::to_string(generated.size()) + ": the geometry changed since it was written");
     particles_ = restart ? restart->particles : generated;
 
-    StepConstants constants;
-    constants.dimensions = case_.particles.dimensions;
-    constants.gravity = case_.physics.g;
-    constants.model = makeMpsModel(case_);
-    simulationDomain(case_, generated, constants.domainMin, constants.domainMax);
+    const StepConstants constants = makeStepConstants(case_, generated);
 
     log_ << "Case: " << case_.name << " (" << fs::absolute(case_.dir).lexically_normal().string() << ")\n"
          << "Particles: " << particles_.count(ParticleType::Fluid) << " fluid, "
@@ -282,6 +278,15 @@ int Run::loop() {
 }
 
 }  // namespace
+
+StepConstants makeStepConstants(const Case& c, const Particles& generated) {
+    StepConstants constants;
+    constants.dimensions = c.particles.dimensions;
+    constants.gravity = c.physics.g;
+    constants.model = makeMpsModel(c);
+    simulationDomain(c, generated, constants.domainMin, constants.domainMax);
+    return constants;
+}
 
 int runSimulation(const Case& c, const BackendFactory& makeBackend, std::ostream& log) {
     Run run(c, makeBackend, log);

@@ -15,6 +15,9 @@ using BackendFactory = std::function<std::unique_ptr<Backend>(const StepConstant
 
 enum ExitStatus : int { Success = 0, InputFailure = 1, Diverged = 2 };
 
+// The constants a backend needs for the case whose generated particles are `generated`.
+StepConstants makeStepConstants(const Case& c, const Particles& generated);
+
 // Runs the case to its end time. Input problems throw InputError before
 // anything is written; a diverging run writes its last good state, reports
 // the particle that failed and returns Diverged.

@@ -1,11 +1,12 @@
 /* The particles near a few points (probes, elevation columns), appended to
  * per-point slots so the host reads back only those.  A slot count past
- * `capacity` tells the host to grow the slots and gather again.
+ * `capacity` tells the host to grow the slots and gather again. Particles
+ * are reported by id (generation index), whatever order the arrays are in.
  * Build options: -DREAL -DDIM; mps_common.h is prepended by the host. */
 
 __kernel void gatherNear(const int count,
                          __global const REAL* x, __global const REAL* y, __global const REAL* z,
-                         __global const REAL* p,
+                         __global const REAL* p, __global const int* id,
                          const int points, __global const REAL* pointXYZ,
                          const REAL radius2, const int horizontal, const int capacity,
                          __global int* slotCount, __global int* slotIndex,
@@ -28,7 +29,7 @@ __kernel void gatherNear(const int count,
             const int slot = atomic_inc(&slotCount[q]);
             if (slot < capacity) {
                 const int k = q * capacity + slot;
-                slotIndex[k] = i;
+                slotIndex[k] = id[i];
                 slotData[4 * k] = x[i];
                 slotData[4 * k + 1] = y[i];
                 slotData[4 * k + 2] = z[i];

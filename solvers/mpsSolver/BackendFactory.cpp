@@ -18,12 +18,7 @@ std::unique_ptr<Backend> makeBackend(const Case& c, const StepConstants& constan
 #ifdef MPS_WITH_OPENCL
     KernelFeatures features;
     features.motion = !c.motions.empty();
-    // Device and kernel-build errors come first, then what is missing.
-    auto backend = makeOpenClBackend(b, constants, features, log);
-    throw std::runtime_error("backend 'opencl' (" + backend->description() +
-                             ") has only the explicit step (gravity and wall motion) so far: the MPS pressure step "
-                             "runs on the cpu backend; use -backend cpu, or backend { type cpu; } in "
-                             "system/controlDict");
+    return makeOpenClBackend(b, constants, features, log);
 #else
     (void)log;
     throw std::runtime_error("this mpsSolver is built without OpenCL (MPS_WITH_OPENCL=OFF); valid backend: cpu");

@@ -1,77 +1,101 @@
-// The OpenCL backend against the cpu reference, on every device present (in
-// CI: PoCL's CPU device), in double and single precision.
+// The OpenCL backend against the cpu reference on the same input, stage by
+// stage and for whole steps, on the default device (in CI: PoCL's CPU
+// device), in double and single precision.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <random>
 #include <sstream>
 
+#include "Lattice.hpp"
 #include "OpenCl.hpp"
 #include "OpenClDevices.hpp"
 #include "TestCase.hpp"
 #include "mps/ReferenceBackend.hpp"
+#include "mps/Simulation.hpp"
+#include "mps_common.h"
 #include "particles/ParticleGenerator.hpp"
 
 using namespace mps;
 
 namespace {
 
-struct MovingTank {
+BackendSettings device(const std::string& precision = "double") {
+    BackendSettings b;
+    b.type = "opencl";
+    b.precision = precision;
+    return b;
+}
+
+// A case, its particles and constants, as the solver sets them up.
+struct CaseSetup {
     Case c;
     Particles particles;
-    StepConstants constants;
-    MovingTank() {
-        auto files = test::smallCase2D();
-        files["constant/dynamicMotionDict"] =
-            "shake { type oscillatingLinear; amplitude (0.01 0.002 0); omega 4.49; phase -1.5707963; }\n";
-        files["system/particleDict"] =
-            "dimensions 2;\nspacing 0.01;\nregions {\n water { type fluid; shape box; min (0 0); max (0.1 0.05); }\n"
-            " tank { type wall; shape container; min (0 0); max (0.1 0.1); motion shake; }\n}\n";
-        c = readCase(test::writeCase("opencl-moving-tank", files));
+    StepConstants k;
+
+    explicit CaseSetup(const std::filesystem::path& dir) : c(readCase(dir)) {
         particles = generateParticles(c);
-        for (std::size_t i = 0; i < particles.size(); ++i) particles.u[i] = 0.1 * std::sin(double(i));
-        constants.dimensions = 2;
-        constants.gravity = c.physics.g;
-        simulationDomain(c, particles, constants.domainMin, constants.domainMax);
+        k = makeStepConstants(c, particles);
     }
     std::vector<MotionState> motionAt(double t) const {
-        auto d = c.motions[0].displacement(t), d0 = c.motions[0].displacement(0);
-        return {{{d[0] - d0[0], d[1] - d0[1], 0}, c.motions[0].velocity(t)}};
+        std::vector<MotionState> states;
+        for (const auto& m : c.motions) {
+            auto d = m.displacement(t), d0 = m.displacement(0);
+            states.push_back({{d[0] - d0[0], d[1] - d0[1], d[2] - d0[2]}, m.velocity(t)});
+        }
+        return states;
     }
 };
 
-// Runs `steps` steps of 1 ms on `backend`; returns the last report.
-StepReport runSteps(Backend& backend, const MovingTank& tank, int steps) {
-    StepReport report;
-    for (int k = 1; k <= steps; ++k) report = backend.advance(1e-3, tank.motionAt(k * 1e-3));
-    return report;
-}
-
-void compareWithReference(const std::string& precision, double tolerance) {
-    MovingTank tank;
-    ReferenceBackend reference(tank.constants);
-    reference.setState(tank.particles);
-    StepReport expected = runSteps(reference, tank, 50);
-    Particles want = tank.particles, got = tank.particles;
-    reference.getState(want);
-
-    BackendSettings settings;
-    settings.precision = precision;
+std::unique_ptr<Backend> openCl(const CaseSetup& s, const std::string& precision = "double") {
     std::ostringstream log;
-    auto opencl = makeOpenClBackend(settings, tank.constants, {true}, log);
-    opencl->setState(tank.particles);
-    StepReport report = runSteps(*opencl, tank, 50);
-    opencl->getState(got);
-
-    EXPECT_NEAR(report.maxFluidSpeed, expected.maxFluidSpeed, tolerance * expected.maxFluidSpeed);
-    EXPECT_EQ(report.badParticle, -1);
-    double worst = 0;
-    for (std::size_t i = 0; i < want.size(); ++i)
-        for (auto [a, b] : {std::pair{want.x[i], got.x[i]}, {want.y[i], got.y[i]}, {want.u[i], got.u[i]},
-                            {want.v[i], got.v[i]}})
-            worst = std::max(worst, std::fabs(a - b) / (std::fabs(a) + 1e-3));
-    EXPECT_LT(worst, tolerance) << opencl->description();
+    return makeOpenClBackend(device(precision), s.k, {!s.c.motions.empty()}, log);
 }
+
+struct Difference {
+    double position = 0, velocity = 0, pressure = 0;  // largest, relative to l0, the fastest speed, the largest p
+};
+
+Difference compare(const Particles& want, const Particles& got, double l0) {
+    Difference d;
+    double fastest = 1e-12, highest = 1e-12;
+    for (std::size_t i = 0; i < want.size(); ++i) {
+        fastest = std::max(fastest, std::hypot(want.u[i], want.v[i], want.w[i]));
+        highest = std::max(highest, std::fabs(want.p[i]));
+    }
+    for (std::size_t i = 0; i < want.size(); ++i) {
+        d.position = std::max(d.position, std::hypot(want.x[i] - got.x[i], want.y[i] - got.y[i], want.z[i] - got.z[i]) / l0);
+        d.velocity = std::max(d.velocity, std::hypot(want.u[i] - got.u[i], want.v[i] - got.v[i], want.w[i] - got.w[i]) / fastest);
+        d.pressure = std::max(d.pressure, std::fabs(want.p[i] - got.p[i]) / highest);
+    }
+    return d;
+}
+
+// Runs `steps` steps of `dt` on both backends from the case's initial state.
+Difference runBoth(const CaseSetup& s, int steps, double dt, const std::string& precision) {
+    ReferenceBackend reference(s.k);
+    auto device = openCl(s, precision);
+    reference.setState(s.particles);
+    device->setState(s.particles);
+    for (int step = 1; step <= steps; ++step) {
+        const auto motions = s.motionAt(step * dt);
+        const StepReport a = reference.advance(dt, motions), b = device->advance(dt, motions);
+        EXPECT_EQ(a.badParticle, b.badParticle);
+        EXPECT_TRUE(b.pressure.converged);
+    }
+    Particles want = s.particles, got = s.particles;
+    reference.getState(want);
+    device->getState(got);
+    const Difference d = compare(want, got, s.k.model.spacing);
+    std::printf("%s, %d steps, %s: largest difference in position %.2e l0, velocity %.2e, pressure %.2e\n",
+                s.c.name.c_str(), steps, precision.c_str(), d.position, d.velocity, d.pressure);
+    return d;
+}
+
+std::filesystem::path tutorial(const std::string& name) { return std::filesystem::path(MPS_TUTORIALS_DIR) / name; }
 
 }  // namespace
 
@@ -81,63 +105,172 @@ TEST(OpenClBackend, ListsDevices) {
     EXPECT_NE(out.str().find("device 0:"), std::string::npos) << out.str();
 }
 
-TEST(OpenClBackend, DoubleMatchesTheReference) { compareWithReference("double", 1e-12); }
-
-TEST(OpenClBackend, SingleMatchesTheReference) { compareWithReference("single", 1e-5); }
-
-TEST(OpenClBackend, FlagsTheFirstParticleThatLeavesTheDomain) {
-    MovingTank tank;
-    tank.particles.y[7] = tank.constants.domainMin[1] + 1e-6;  // falls out on the first step
-    tank.particles.y[3] = tank.constants.domainMin[1] + 1e-6;
-    BackendSettings settings;
-    std::ostringstream log;
-    auto opencl = makeOpenClBackend(settings, tank.constants, {true}, log);
-    opencl->setState(tank.particles);
-    opencl->keepGoodState();
-    EXPECT_EQ(opencl->advance(1e-3, tank.motionAt(1e-3)).badParticle, 3);
-    opencl->restoreGoodState();
-    Particles back = tank.particles;
-    opencl->getState(back);
-    EXPECT_EQ(back.y[7], tank.particles.y[7]);
+TEST(OpenClBackend, NeighbourSetsMatchBruteForce) {
+    for (int dims : {2, 3}) {
+        StepConstants k = test::latticeConstants(dims, 0.01);
+        k.domainMin = {-0.05, -0.05, -0.05};
+        k.domainMax = {0.45, 0.35, 0.3};
+        std::mt19937 random(3);
+        std::uniform_real_distribution<double> coordinate(0, 0.25);
+        Particles p;
+        p.dimensions = dims;
+        for (int i = 0; i < (dims == 3 ? 4000 : 2500); ++i)
+            p.add(coordinate(random), coordinate(random), dims == 3 ? coordinate(random) : 0, ParticleType::Fluid, -1);
+        const double radius = k.model.largestRadius();
+        const auto sets = openClNeighbours(device(), k, p, radius);
+        std::size_t pairs = 0;
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            std::vector<int> brute;
+            for (std::size_t j = 0; j < p.size(); ++j)
+                if (j != i && std::hypot(p.x[j] - p.x[i], p.y[j] - p.y[i], p.z[j] - p.z[i]) <= radius)
+                    brute.push_back(static_cast<int>(j));
+            std::vector<int> found = sets[i];
+            std::sort(found.begin(), found.end());
+            ASSERT_EQ(found, brute) << dims << "D particle " << i;
+            pairs += brute.size();
+        }
+        EXPECT_GT(pairs, 5 * p.size());
+    }
 }
 
-TEST(OpenClBackend, ThreeDimensionsMatchTheReference) {
+TEST(OpenClBackend, NumberDensityAndSurfaceMatchTheReference) {
+    CaseSetup s(tutorial("damBreak2D"));
+    ReferenceBackend reference(s.k);
+    reference.setState(s.particles);
+    Particles want = s.particles;
+    reference.getState(want);
+    for (const char* precision : {"double", "single"}) {
+        auto device = openCl(s, precision);
+        device->setState(s.particles);
+        Particles got = s.particles;
+        device->getState(got);
+        // single: positions rounded to float (1e-8 m, 3e-6 l0) move n by ~1e-6.
+        const double tolerance = std::string(precision) == "double" ? 1e-13 : 1e-5;
+        int surfaces = 0;
+        for (std::size_t i = 0; i < want.size(); ++i) {
+            ASSERT_NEAR(got.n[i], want.n[i], tolerance) << precision << " particle " << i;
+            ASSERT_EQ(got.surface[i], want.surface[i]) << precision << " particle " << i;
+            surfaces += want.surface[i];
+        }
+        EXPECT_GT(surfaces, 100);
+    }
+}
+
+TEST(OpenClBackend, PressureMatrixMatchesTheReference) {
+    CaseSetup s(tutorial("damBreak2D"));
+    ReferenceBackend reference(s.k);
+    auto device = openCl(s);
+    reference.setState(s.particles);
+    device->setState(s.particles);
+    reference.advance(1e-4, {});
+    device->advance(1e-4, {});
+    const PressureSystem want = reference.lastPressureSystem(), got = device->lastPressureSystem();
+    ASSERT_EQ(got.rowStart, want.rowStart);
+    ASSERT_EQ(got.column, want.column);
+    ASSERT_EQ(got.inEquation, want.inEquation);
+    double largestRhs = 0;
+    for (double b : want.rhs) largestRhs = std::max(largestRhs, std::fabs(b));
+    for (std::size_t i = 0; i < want.rows(); ++i) {
+        const double diagonal = want.value[want.rowStart[i]];  // any entry of the row sets the scale
+        for (int e = want.rowStart[i]; e < want.rowStart[i + 1]; ++e)
+            ASSERT_NEAR(got.value[e], want.value[e], 1e-12 * std::fabs(diagonal) + 1e-12) << "row " << i;
+        // The source is rho/dt^2 (n* - n0)/n0 plus the divergence: n* - n0 cancels
+        // to ~1e-16 n0, times rho/dt^2 = 1e11.
+        ASSERT_NEAR(got.rhs[i], want.rhs[i], 1e-9 * largestRhs) << "row " << i;
+    }
+}
+
+TEST(OpenClBackend, SolversAgreeWithTheReference) {
+    CaseSetup s(tutorial("hydrostaticTank2D"));
+    ReferenceBackend reference(s.k);
+    reference.setState(s.particles);
+    reference.advance(2e-4, {});
+    const PressureSystem& sys = reference.pressureSystem();
+    PressureSolverSettings exact;
+    exact.solver = "CG";
+    exact.tolerance = 1e-14;
+    exact.maxIter = 10000;
+    std::vector<double> want(sys.rows(), 0.0);
+    PressureSolver(exact).solve(sys, want);
+    double norm = 0;
+    for (double v : want) norm += v * v;
+    norm = std::sqrt(norm);
+    for (const char* precision : {"double", "single"})
+        for (const char* solver : {"BiCGSTAB", "CG"}) {
+            PressureSolverSettings settings;
+            settings.solver = solver;
+            // single: the matrix is stored in float, the solver's vectors in double.
+            settings.tolerance = 1e-10;
+            settings.maxIter = 5000;
+            std::vector<double> p(sys.rows(), 0.0);
+            const PressureSolveReport r = openClSolve(device(precision), settings, sys, p);
+            EXPECT_TRUE(r.converged) << precision << " " << solver << " residual " << r.finalResidual;
+            EXPECT_NEAR(r.initialResidual, 1.0, 1e-6);
+            if (std::string(precision) == "double")
+                EXPECT_NEAR(relativeResidual(sys, p), r.finalResidual, 1e-3 * r.finalResidual + 1e-12);
+            else  // the device's residual is of the system rounded to float
+                EXPECT_LT(relativeResidual(sys, p), 1e-4);
+            double error = 0;
+            for (std::size_t i = 0; i < p.size(); ++i) error += (p[i] - want[i]) * (p[i] - want[i]);
+            // cond(A) ~ 1e3 here: the error is at most ~1e3 times the residual; in
+            // single the system itself is rounded to float (1e-7 relative).
+            const double bound = std::string(precision) == "double" ? 1e3 * settings.tolerance : 1e-4;
+            EXPECT_LT(std::sqrt(error) / norm, bound) << precision << " " << solver;
+        }
+}
+
+// Whole steps of the tutorials. Both solve the pressure to 1e-8 but stop at
+// different iterates (different sums, Eigen vs the device kernels), so they
+// differ by up to ~1e-8 cond(A) in p; positions move by dt^2/rho grad p.
+TEST(OpenClBackend, DamBreakStepsMatchTheReferenceInDouble) {
+    const Difference d = runBoth(CaseSetup(tutorial("damBreak2D")), 40, 2e-4, "double");
+    EXPECT_LT(d.position, 1e-9);
+    EXPECT_LT(d.velocity, 1e-6);
+    EXPECT_LT(d.pressure, 1e-5);
+}
+
+TEST(OpenClBackend, HydrostaticStepsMatchTheReferenceInDouble) {
+    const Difference d = runBoth(CaseSetup(tutorial("hydrostaticTank2D")), 40, 2e-4, "double");
+    EXPECT_LT(d.position, 1e-9);
+    EXPECT_LT(d.velocity, 1e-6);
+    EXPECT_LT(d.pressure, 1e-5);
+}
+
+// In single precision positions are rounded to float every step (3e-6 l0 at
+// x ~ 0.3 m) and the matrix to 1e-7: after 40 steps ~1e-4 l0.
+TEST(OpenClBackend, DamBreakStepsMatchTheReferenceInSingle) {
+    const Difference d = runBoth(CaseSetup(tutorial("damBreak2D")), 40, 2e-4, "single");
+    EXPECT_LT(d.position, 1e-3);
+    EXPECT_LT(d.velocity, 1e-2);
+    EXPECT_LT(d.pressure, 1e-2);
+}
+
+TEST(OpenClBackend, MovingTankIn3DMatchesTheReference) {
     auto files = test::smallCase2D();
     files["system/particleDict"] =
-        "dimensions 3;\nspacing 0.01;\nregions {\n water { type fluid; shape box; min (0 0 0); max (0.05 0.04 0.03); }\n"
-        " tank { type wall; shape container; min (0 0 0); max (0.06 0.06 0.06); wallLayers 1; dummyLayers 1; }\n}\n";
-    files["constant/g"] = "value (0.5 0 -9.81);\n";
-    Case c = readCase(test::writeCase("opencl-3d", files));
-    Particles particles = generateParticles(c);
-    StepConstants constants;
-    constants.dimensions = 3;
-    constants.gravity = c.physics.g;
-    simulationDomain(c, particles, constants.domainMin, constants.domainMax);
-    ReferenceBackend reference(constants);
-    reference.setState(particles);
-    std::ostringstream log;
-    auto opencl = makeOpenClBackend(BackendSettings{}, constants, {false}, log);
-    opencl->setState(particles);
-    for (int k = 0; k < 20; ++k) {
-        StepReport want = reference.advance(1e-3, {}), got = opencl->advance(1e-3, {});
-        ASSERT_NEAR(want.maxFluidSpeed, got.maxFluidSpeed, 1e-12);
-    }
-    Particles want = particles, got = particles;
-    reference.getState(want);
-    opencl->getState(got);
-    for (std::size_t i = 0; i < want.size(); ++i) {
-        ASSERT_NEAR(want.x[i], got.x[i], 1e-13);
-        ASSERT_NEAR(want.z[i], got.z[i], 1e-13);
-        ASSERT_NEAR(want.w[i], got.w[i], 1e-13);
-    }
-    // A 3D ball and a vertical column.
-    for (bool horizontal : {false, true}) {
-        const SampleQuery query{{{0.025, 0.015, 0.01}}, 0.021, horizontal};
-        auto a = reference.gather(query), b = opencl->gather(query);
-        ASSERT_EQ(a[0].size(), b[0].size());
-        ASSERT_FALSE(a[0].empty());
-        for (std::size_t k = 0; k < a[0].size(); ++k) EXPECT_EQ(a[0][k].index, b[0][k].index);
-    }
+        "dimensions 3;\nspacing 0.01;\nregions {\n water { type fluid; shape box; min (0 0 0); max (0.08 0.06 0.05); }\n"
+        " tank { type wall; shape container; min (0 0 0); max (0.1 0.06 0.1); motion shake; }\n}\n";
+    files["constant/g"] = "value (0 0 -9.81);\n";
+    files["constant/dynamicMotionDict"] =
+        "shake { type oscillatingLinear; amplitude (0.02 0 0.004); omega 12; phase -1.5707963; }\n";
+    const Difference d = runBoth(CaseSetup(test::writeCase("opencl-3d", files)), 30, 5e-4, "double");
+    EXPECT_LT(d.position, 1e-9);
+    EXPECT_LT(d.velocity, 1e-6);
+    EXPECT_LT(d.pressure, 1e-5);
+}
+
+TEST(OpenClBackend, FlagsTheFirstParticleThatLeavesTheDomain) {
+    CaseSetup s(tutorial("hydrostaticTank2D"));
+    s.particles.y[7] = s.k.domainMin[1] + 1e-9;  // falls out on the first step
+    s.particles.y[3] = s.k.domainMin[1] + 1e-9;
+    auto device = openCl(s);
+    device->setState(s.particles);
+    device->keepGoodState();
+    EXPECT_EQ(device->advance(2e-4, {}).badParticle, 3);
+    device->restoreGoodState();
+    Particles back = s.particles;
+    device->getState(back);
+    EXPECT_EQ(back.y[7], s.particles.y[7]);
 }
 
 TEST(OpenClBackend, UnknownPlatformIsAClearError) {
@@ -152,12 +285,12 @@ TEST(OpenClBackend, UnknownPlatformIsAClearError) {
 }
 
 TEST(OpenClBackend, UnknownDeviceIsAClearError) {
-    MovingTank tank;
+    CaseSetup s(tutorial("hydrostaticTank2D"));
     BackendSettings settings;
     settings.device = 99;
     std::ostringstream log;
     try {
-        makeOpenClBackend(settings, tank.constants, {true}, log);
+        makeOpenClBackend(settings, s.k, {false}, log);
         FAIL();
     } catch (const std::runtime_error& e) {
         EXPECT_NE(std::string(e.what()).find("unknown OpenCL device 99; valid: 0"), std::string::npos) << e.what();
@@ -171,14 +304,14 @@ TEST(OpenClBackend, GatherFindsTheSameParticlesAsTheReference) {
     for (int j = 0; j < 50; ++j)
         for (int i = 0; i < 50; ++i) block.add(i * 0.01, j * 0.01, 0, i < 25 ? ParticleType::Wall : ParticleType::Fluid, -1);
     for (std::size_t i = 0; i < block.size(); ++i) block.p[i] = 10.0 * i;
-    StepConstants constants;
-    constants.dimensions = 2;
+    StepConstants constants = test::latticeConstants(2, 0.01);
+    constants.domainMin = {-0.1, -0.1, -0.1};
+    constants.domainMax = {0.6, 0.6, 0.1};
     ReferenceBackend reference(constants);
     reference.setState(block);
-    BackendSettings settings;
     std::ostringstream log;
-    auto opencl = makeOpenClBackend(settings, constants, {false}, log);
-    opencl->setState(block);
+    auto opencl = makeOpenClBackend(device(), constants, {false}, log);
+    opencl->setState(block);  // sorts the particles by cell: gather reports them by id
     for (bool horizontal : {false, true}) {
         // Radius large enough to overflow the first slot capacity in the column query.
         const SampleQuery query{{{0.245, 0.205, 0}, {5.0, 5.0, 0}, {0.0, 0.3, 0}}, horizontal ? 0.15 : 0.021,
@@ -208,8 +341,8 @@ TEST(OpenClBackend, KernelBuildFailureNamesProgramOptionsDeviceAndLog) {
     DeviceChoice choice = chooseDevice(BackendSettings{});
     cl::Context context(choice.device);
     try {
-        // advance.cl alone lacks mps_common.h's definitions.
-        buildProgram(context, choice.device, "broken", {"kernels/advance.cl"}, "-cl-std=CL1.2 -DREAL=float");
+        // check.cl alone lacks mps_common.h's definitions.
+        buildProgram(context, choice.device, "broken", {"kernels/check.cl"}, "-cl-std=CL1.2 -DREAL=float");
         FAIL();
     } catch (const std::runtime_error& e) {
         const std::string message = e.what();

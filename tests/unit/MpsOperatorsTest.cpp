@@ -59,7 +59,7 @@ TEST(MpsOperators, GradientOfALinearFieldIsExactInTheInterior) {
             SchemeSettings s;
             s.pressureGradient = type;
             Block b(dims, dims == 3 ? 9 : 15, 0.01, s);
-            const double a[3] = {120, -40, dims == 3 ? 75 : 0};
+            const double a[3] = {120, -40, dims == 3 ? 75.0 : 0.0};
             for (std::size_t i = 0; i < b.p.size(); ++i)
                 b.p.p[i] = 3000 + a[0] * b.p.x[i] + a[1] * b.p.y[i] + a[2] * b.p.z[i];
             double g[3];

@@ -93,7 +93,9 @@ TEST(PressureEquation, MatrixIsSymmetricWithTheLaplacianDiagonal) {
         for (int e = c.system.rowStart[i]; e < c.system.rowStart[i + 1]; ++e) {
             const std::size_t j = static_cast<std::size_t>(c.system.column[e]);
             ASSERT_EQ(c.system.value[e], c.entry(j, i)) << "A(" << i << "," << j << ")";
-            if (e > c.system.rowStart[i]) ASSERT_LT(c.system.column[e - 1], c.system.column[e]);  // sorted columns
+            if (e > c.system.rowStart[i]) {
+                ASSERT_LT(c.system.column[e - 1], c.system.column[e]);  // sorted columns
+            }
         }
         const bool expected = c.p.type[i] != MPS_DUMMY && !c.p.surface[i];
         ASSERT_EQ(c.system.inEquation[i], expected ? 1 : 0);

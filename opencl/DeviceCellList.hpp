@@ -1,0 +1,64 @@
+#pragma once
+// The device half of the neighbour search: the cell grid over the
+// simulation domain (fixed for the run, so nothing is read back to size it)
+// and the sort of the particles by cell (cells.cl). After sort(), order[k]
+// is the particle that goes to place k, and grid.cellStart the cell ranges
+// of the arrays once reordered.
+
+#include <cmath>
+#include <stdexcept>
+
+#include "DeviceProgram.hpp"
+#include "DeviceScan.hpp"
+#include "Vector3.hpp"
+
+namespace mps {
+
+template <class Real>
+class DeviceCellList {
+public:
+    DeviceCellList(DeviceProgram& program, std::size_t count, const Vector3& domainMin, const Vector3& domainMax,
+                   double cellSize, int dimensions)
+        : program_(program), count_(count) {
+        cellCount_ = 1;
+        cl_int cells[3];
+        for (int a = 0; a < 3; ++a) {
+            cells[a] = a == 2 && dimensions == 2
+                           ? 1
+                           : static_cast<cl_int>(std::floor((domainMax[a] - domainMin[a]) / cellSize)) + 1;
+            cellCount_ *= static_cast<std::size_t>(cells[a]);
+        }
+        if (cellCount_ >= (1u << 31) - 1) throw std::runtime_error("the simulation domain spans too many cells");
+        grid = {static_cast<Real>(domainMin[0]), static_cast<Real>(domainMin[1]), static_cast<Real>(domainMin[2]),
+                static_cast<Real>(cellSize), cells[0], cells[1], cells[2], program.buffer<cl_int>(cellCount_ + 1)};
+        order = program.buffer<cl_int>(count);
+        key_ = program.buffer<cl_int>(count);
+        perCell_ = program.buffer<cl_int>(cellCount_ + 1);
+        fill_ = program.buffer<cl_int>(cellCount_);
+    }
+
+    // Sorts by the cell of (x, y, z), by id inside a cell.
+    void sort(const cl::Buffer& x, const cl::Buffer& y, const cl::Buffer& z, const cl::Buffer& id) {
+        const cl_int n = static_cast<cl_int>(count_);
+        program_.fill(perCell_, cl_int(0), cellCount_ + 1);
+        program_.fill(fill_, cl_int(0), cellCount_);
+        program_.run("cellKeys", count_, n, x, y, z, grid.x, grid.y, grid.z, grid.cellSize, grid.nx, grid.ny,
+                     grid.nz, key_, perCell_);
+        scan_.exclusive(program_, perCell_, grid.cellStart, cellCount_ + 1);
+        program_.run("scatterToCells", count_, n, key_, grid.cellStart, fill_, order);
+        program_.run("sortWithinCells", cellCount_, static_cast<cl_int>(cellCount_), grid.cellStart, id, order);
+    }
+
+    std::size_t cellCount() const { return cellCount_; }
+
+    GridArgs<Real> grid;
+    cl::Buffer order;
+
+private:
+    DeviceProgram& program_;
+    std::size_t count_, cellCount_;
+    DeviceScan scan_;
+    cl::Buffer key_, perCell_, fill_;
+};
+
+}  // namespace mps

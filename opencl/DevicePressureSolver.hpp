@@ -1,0 +1,120 @@
+#pragma once
+// CG and BiCGSTAB with Jacobi on the device (linalg.cl), the algorithms of
+// the cpu reference's Eigen solvers: the scalars stay on the device and the
+// host reads back one small block per iteration, the residual, to decide
+// when to stop. Residuals are |b - A x| / |b| as on the cpu; the final one is
+// recomputed from b - A x, not taken from the recurrence. The matrix is in
+// Real; the solver's vectors are in Acc (double where the device has it).
+
+#include <cmath>
+
+#include "DeviceProgram.hpp"
+#include "case/MpsSolution.hpp"
+#include "mps/Backend.hpp"
+
+namespace mps {
+
+// The pressure system on the device, in CSR.
+struct DeviceCsr {
+    cl::Buffer rowStart, column, value, diagonalAt;
+};
+
+template <class Real, class Acc>
+class DevicePressureSolver {
+public:
+    DevicePressureSolver(DeviceProgram& program, const PressureSolverSettings& settings, std::size_t n)
+        : program_(program), settings_(settings), n_(n), groups_(program.groupsFor(n)) {
+        for (cl::Buffer* b : {&x_, &b_, &r_, &r0_, &p_, &q_, &s_, &t_, &y_, &z_, &inverseDiagonal_})
+            *b = program.buffer<Acc>(n);
+        partial_ = program.buffer<Acc>(2 * groups_);
+        scalars_ = program.buffer<Acc>(8);
+    }
+
+    // `xOut` holds the initial guess (zero on p = 0 rows) and receives the solution.
+    PressureSolveReport solve(const DeviceCsr& A, const cl::Buffer& bIn, cl::Buffer& xOut) {
+        const cl_int n = static_cast<cl_int>(n_);
+        program_.run("toSolver", n_, n, bIn, b_);
+        program_.run("toSolver", n_, n, xOut, x_);
+        const PressureSolveReport report = iterate(A, b_, x_);
+        program_.run("fromSolver", n_, n, x_, xOut);
+        return report;
+    }
+
+private:
+    PressureSolveReport iterate(const DeviceCsr& A, const cl::Buffer& b, cl::Buffer& x) {
+        PressureSolveReport report;
+        report.solved = true;
+        const cl_int n = static_cast<cl_int>(n_);
+        program_.run("jacobiInverse", n_, n, A.diagonalAt, A.value,
+                     static_cast<cl_int>(settings_.preconditioner == "Jacobi"), inverseDiagonal_);
+        report.initialResidual = trueResidual(A, b, x);
+        const double target = std::max(settings_.tolerance, settings_.relTol * report.initialResidual);
+        if (!(report.initialResidual > target)) {
+            report.finalResidual = report.initialResidual;
+            report.converged = std::isfinite(report.initialResidual);
+            return report;
+        }
+        const double stop = target * target * (bb_ > 0 ? bb_ : 1.0);  // on r.r
+        const bool cg = settings_.solver == "CG";
+        if (cg) {
+            program_.run("precondition", n_, n, r_, inverseDiagonal_, z_, partial_);
+            reduce(OP_CG_START);
+            program_.run("copyVector", n_, n, z_, p_);
+        } else {
+            program_.run("copyVector", n_, n, r_, r0_);
+            program_.fill(p_, Acc(0), n_);
+            program_.fill(q_, Acc(0), n_);  // v
+        }
+        for (int it = 1; it <= settings_.maxIter; ++it) {
+            if (cg) {
+                program_.run("multiply", n_, n, A.rowStart, A.column, A.value, p_, q_, p_, partial_);
+                reduce(OP_CG_ALPHA);
+                program_.run("cgUpdate", n_, n, scalars_, p_, q_, inverseDiagonal_, x, r_, z_, partial_);
+                reduce(OP_CG_BETA);
+            } else {
+                program_.run("bicgDirection", n_, n, scalars_, r_, q_, inverseDiagonal_, p_, y_);
+                program_.run("multiply", n_, n, A.rowStart, A.column, A.value, y_, q_, r0_, partial_);
+                reduce(OP_BICG_ALPHA);
+                program_.run("bicgHalfStep", n_, n, scalars_, r_, q_, inverseDiagonal_, s_, z_);
+                program_.run("multiply", n_, n, A.rowStart, A.column, A.value, z_, t_, s_, partial_);
+                reduce(OP_BICG_OMEGA);
+                program_.run("bicgUpdate", n_, n, scalars_, y_, z_, s_, t_, r0_, x, r_, partial_);
+                reduce(OP_BICG_RHO);
+            }
+            report.iterations = it;
+            const double rr = static_cast<double>(program_.read<Acc>(scalars_, 8)[S_RR]);
+            if (!(rr > stop)) break;  // converged, or not finite
+            if (cg) program_.run("cgDirection", n_, n, scalars_, z_, p_);
+        }
+        report.finalResidual = trueResidual(A, b, x);
+        report.converged = report.finalResidual <= 1.5 * target;
+        return report;
+    }
+
+    // Slots and operations of linalg.cl.
+    enum { S_ALPHA = 0, S_BETA, S_OMEGA, S_RHO, S_RZ, S_RR, S_BB };
+    enum { OP_RESIDUAL = 0, OP_CG_ALPHA, OP_CG_BETA, OP_CG_START, OP_BICG_ALPHA, OP_BICG_OMEGA, OP_BICG_RHO };
+
+    void reduce(int operation) {
+        program_.run("reduceScalars", program_.workGroup, static_cast<cl_int>(groups_), partial_,
+                     static_cast<cl_int>(operation), scalars_);
+    }
+
+    // r = b - A x; returns |r| / |b| and starts the scalars.
+    double trueResidual(const DeviceCsr& A, const cl::Buffer& b, const cl::Buffer& x) {
+        program_.run("residual", n_, static_cast<cl_int>(n_), A.rowStart, A.column, A.value, x, b, r_, partial_);
+        reduce(OP_RESIDUAL);
+        const std::vector<Acc> s = program_.read<Acc>(scalars_, 8);
+        bb_ = static_cast<double>(s[S_BB]);
+        const double rr = static_cast<double>(s[S_RR]);
+        return bb_ > 0 ? std::sqrt(rr / bb_) : std::sqrt(rr);
+    }
+
+    DeviceProgram& program_;
+    PressureSolverSettings settings_;
+    std::size_t n_, groups_;
+    double bb_ = 0;
+    cl::Buffer x_, b_, r_, r0_, p_, q_, s_, t_, y_, z_, inverseDiagonal_, partial_, scalars_;
+};
+
+}  // namespace mps

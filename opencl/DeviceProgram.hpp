@@ -1,0 +1,89 @@
+#pragma once
+// One OpenCL context, queue and program for a device, with the kernels by
+// name and a launch helper: run("name", items, args...) sets the arguments in
+// order and launches ceil(items / workGroup) work-groups (inside opencl/ only).
+
+#include <algorithm>
+#include <map>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "ClWrapper.hpp"
+
+namespace mps {
+
+// The arguments GRID_PARAMS of grid.cl, passed to run() as one.
+template <class Real>
+struct GridArgs {
+    Real x, y, z, cellSize;
+    cl_int nx, ny, nz;
+    cl::Buffer cellStart;
+};
+
+class DeviceProgram {
+public:
+    DeviceProgram(const cl::Device& device, const std::vector<std::string>& sources, const std::string& options,
+                  std::size_t workGroup);
+
+    template <class... Args>
+    void run(const char* kernel, std::size_t items, const Args&... args) {
+        cl::Kernel& k = kernelNamed(kernel);
+        setArgs(k, 0, args...);
+        const std::size_t groups = std::max<std::size_t>(1, (items + workGroup - 1) / workGroup);
+        queue.enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(groups * workGroup), cl::NDRange(workGroup));
+    }
+
+    // A device buffer of `count` elements of T (at least one, so it is never null).
+    template <class T>
+    cl::Buffer buffer(std::size_t count) const {
+        return cl::Buffer(context, CL_MEM_READ_WRITE, std::max<std::size_t>(1, count) * sizeof(T));
+    }
+    template <class T>
+    void write(cl::Buffer& to, const std::vector<T>& values) {
+        if (!values.empty()) queue.enqueueWriteBuffer(to, CL_TRUE, 0, values.size() * sizeof(T), values.data());
+    }
+    template <class T>
+    std::vector<T> read(const cl::Buffer& from, std::size_t count) {
+        std::vector<T> values(count);
+        if (count > 0) queue.enqueueReadBuffer(from, CL_TRUE, 0, count * sizeof(T), values.data());
+        return values;
+    }
+    template <class T>
+    void fill(cl::Buffer& b, T value, std::size_t count) {
+        if (count > 0) queue.enqueueFillBuffer(b, value, 0, count * sizeof(T));
+    }
+
+    std::size_t groupsFor(std::size_t items) const { return std::max<std::size_t>(1, (items + workGroup - 1) / workGroup); }
+
+    cl::Device device;
+    cl::Context context;
+    cl::CommandQueue queue;
+    cl::Program program;
+    std::size_t workGroup;
+    double buildSeconds = 0;
+
+private:
+    cl::Kernel& kernelNamed(const char* name);
+    template <class T>
+    static cl_uint setArg(cl::Kernel& k, cl_uint index, const T& value) {
+        k.setArg(index, value);
+        return index + 1;
+    }
+    template <class Real>
+    static cl_uint setArg(cl::Kernel& k, cl_uint index, const GridArgs<Real>& g) {
+        for (Real v : {g.x, g.y, g.z, g.cellSize}) k.setArg(index++, v);
+        for (cl_int v : {g.nx, g.ny, g.nz}) k.setArg(index++, v);
+        k.setArg(index++, g.cellStart);
+        return index;
+    }
+    static void setArgs(cl::Kernel&, cl_uint) {}
+    template <class First, class... Rest>
+    static void setArgs(cl::Kernel& k, cl_uint index, const First& first, const Rest&... rest) {
+        setArgs(k, setArg(k, index, first), rest...);
+    }
+
+    std::map<std::string, cl::Kernel> kernels_;
+};
+
+}  // namespace mps

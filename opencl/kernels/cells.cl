@@ -1,0 +1,77 @@
+/* Neighbour search, step 1 of 2: sort the particles by cell.
+ * cellKeys (count per cell) -> exclusive scan (cell starts, on the host side)
+ * -> scatterToCells (atomics: any order) -> sortWithinCells (by id, so the
+ * order is deterministic and the same after a restart) -> gather* (reorder
+ * every particle array into the sorted order). */
+
+__kernel void cellKeys(const int count, __global const REAL* x, __global const REAL* y, __global const REAL* z,
+                       const REAL gridX, const REAL gridY, const REAL gridZ, const REAL cellSize,
+                       const int nx, const int ny, const int nz,
+                       __global int* key, __global int* cellCount)
+{
+    const int i = get_global_id(0);
+    if (i >= count) return;
+    const int k = cellKey(x[i], y[i], z[i], gridX, gridY, gridZ, cellSize, nx, ny, nz);
+    key[i] = k;
+    atomic_inc(&cellCount[k]);
+}
+
+__kernel void scatterToCells(const int count, __global const int* key, __global const int* cellStart,
+                             __global int* cellFill, __global int* order)
+{
+    const int i = get_global_id(0);
+    if (i >= count) return;
+    const int k = key[i];
+    order[cellStart[k] + atomic_inc(&cellFill[k])] = i;
+}
+
+__kernel void sortWithinCells(const int cells, __global const int* cellStart, __global const int* id,
+                              __global int* order)
+{
+    const int c = get_global_id(0);
+    if (c >= cells) return;
+    const int begin = cellStart[c], end = cellStart[c + 1];
+    for (int a = begin + 1; a < end; ++a) {  /* insertion sort: cells hold tens of particles */
+        const int moving = order[a];
+        const int movingId = id[moving];
+        int b = a - 1;
+        while (b >= begin && id[order[b]] > movingId) {
+            order[b + 1] = order[b];
+            --b;
+        }
+        order[b + 1] = moving;
+    }
+}
+
+__kernel void gatherReal(const int count, __global const int* order, __global const REAL* from, __global REAL* to)
+{
+    const int i = get_global_id(0);
+    if (i < count) to[i] = from[order[i]];
+}
+
+__kernel void gatherInt(const int count, __global const int* order, __global const int* from, __global int* to)
+{
+    const int i = get_global_id(0);
+    if (i < count) to[i] = from[order[i]];
+}
+
+/* For tests: the ids of up to `capacity` particles within `radius` of each
+ * particle (itself excluded), and how many there are. */
+__kernel void listNeighbours(const int count, __global const REAL* x, __global const REAL* y,
+                             __global const REAL* z, __global const int* id, GRID_PARAMS, const REAL radius,
+                             const int capacity, __global int* found, __global int* neighbourIds)
+{
+    const int i = get_global_id(0);
+    if (i >= count) return;
+    const REAL xi = x[i], yi = y[i], zi = z[i];
+    int k = 0;
+    FOR_EACH_NEIGHBOUR(xi, yi, zi, j)
+        if (j == i) continue;
+        const REAL dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
+        if (dx * dx + dy * dy + dz * dz <= radius * radius) {
+            if (k < capacity) neighbourIds[id[i] * capacity + k] = id[j];
+            ++k;
+        }
+    END_EACH_NEIGHBOUR
+    found[id[i]] = k;
+}

@@ -1,0 +1,57 @@
+/* The cell grid every neighbour loop walks: cells of side `cellSize` from
+ * (gridX, gridY, gridZ), nx * ny * nz of them (nz = 1 in 2D), with the
+ * particles of cell c at [cellStart[c], cellStart[c + 1]) of the sorted
+ * arrays.  The same binning as the CPU reference's CellList.
+ * Build options: -DREAL -DDIM; mps_common.h is prepended by the host. */
+
+#ifdef HAS_FP64
+typedef double acc_t;  /* sums that single precision would spoil */
+#else
+typedef float acc_t;
+#endif
+
+#define GRID_PARAMS const REAL gridX, const REAL gridY, const REAL gridZ, const REAL cellSize, \
+                    const int nx, const int ny, const int nz, __global const int* cellStart
+
+inline int cellCoordinate(const REAL c, const REAL origin, const REAL cellSize, const int n)
+{
+    const REAL f = floor((c - origin) / cellSize);
+    if (!(f >= 0)) return 0;  /* below the grid, or not finite: the step check reports it */
+    return f < n ? (int)f : n - 1;
+}
+
+inline int cellKey(const REAL x, const REAL y, const REAL z, const REAL gridX, const REAL gridY, const REAL gridZ,
+                   const REAL cellSize, const int nx, const int ny, const int nz)
+{
+    return (cellCoordinate(x, gridX, cellSize, nx) * ny + cellCoordinate(y, gridY, cellSize, ny)) * nz +
+           cellCoordinate(z, gridZ, cellSize, nz);
+}
+
+/* for every particle j in the 3^DIM cells around (px, py, pz), in ascending
+ * cell order, then index: FOR_EACH_NEIGHBOUR(px, py, pz, j) { ... } END_EACH_NEIGHBOUR */
+#if DIM == 3
+#define REACH_Z 1
+#else
+#define REACH_Z 0
+#endif
+#define FOR_EACH_NEIGHBOUR(px, py, pz, j)                                                              \
+    {                                                                                                  \
+        const int cx_ = cellCoordinate(px, gridX, cellSize, nx);                                       \
+        const int cy_ = cellCoordinate(py, gridY, cellSize, ny);                                       \
+        const int cz_ = cellCoordinate(pz, gridZ, cellSize, nz);                                       \
+        for (int ix_ = max(cx_ - 1, 0); ix_ <= min(cx_ + 1, nx - 1); ++ix_)                            \
+            for (int iy_ = max(cy_ - 1, 0); iy_ <= min(cy_ + 1, ny - 1); ++iy_)                        \
+                for (int iz_ = max(cz_ - REACH_Z, 0); iz_ <= min(cz_ + REACH_Z, nz - 1); ++iz_) {      \
+                    const int c_ = (ix_ * ny + iy_) * nz + iz_;                                        \
+                    const int end_ = cellStart[c_ + 1];                                                \
+                    for (int j = cellStart[c_]; j < end_; ++j) {
+#define END_EACH_NEIGHBOUR \
+                    }      \
+                }          \
+    }
+
+#ifdef KERNEL_ORIGINAL
+#define WEIGHT(r, re) mps_weight_original(r, re)
+#else
+#define WEIGHT(r, re) mps_weight_improved(r, re)
+#endif

@@ -1,0 +1,266 @@
+/* Jacobi-preconditioned CG and BiCGSTAB on the CSR system, with the scalars
+ * (alpha, beta, omega, rho, residuals) kept on the device: vector kernels
+ * write per-work-group partial sums, reduceScalars (one work-group) adds them
+ * and updates the scalars, and the host reads back only the residual to
+ * decide when to stop. The same algorithms as Eigen's (PressureSolver.cpp).
+ * The matrix is in REAL; every vector of the solver is in acc_t (double
+ * where the device has it), so precision single still reaches a residual
+ * of 1e-8 on the system as stored. */
+
+/* Slots of the scalar buffer. */
+#define S_ALPHA 0
+#define S_BETA 1
+#define S_OMEGA 2
+#define S_RHO 3
+#define S_RZ 4
+#define S_RR 5
+#define S_BB 6
+#define S_COUNT 8
+
+/* What reduceScalars does with the two sums (a, b) it has added up. */
+#define OP_RESIDUAL 0   /* a = r.r, b = b.b; starts both solvers: rho = r0.r = r.r, alpha = omega = 1 */
+#define OP_CG_ALPHA 1   /* a = p.q:  alpha = rz / p.q */
+#define OP_CG_BETA 2    /* a = r.z, b = r.r:  beta = r.z / rz, rz = r.z */
+#define OP_CG_START 3   /* a = r.z, b = r.r */
+#define OP_BICG_ALPHA 4 /* a = r0.v:  alpha = rho / r0.v */
+#define OP_BICG_OMEGA 5 /* a = t.s, b = t.t:  omega = t.s / t.t */
+#define OP_BICG_RHO 6   /* a = r0.r, b = r.r:  beta = (rho'/rho)(alpha/omega), rho = rho' */
+
+/* Writes this work-group's sums of a and b to partial[2 g], partial[2 g + 1]. */
+inline void groupSums(acc_t a, acc_t b, __local acc_t* sa, __local acc_t* sb, __global acc_t* partial)
+{
+    const int lid = get_local_id(0);
+    sa[lid] = a;
+    sb[lid] = b;
+    barrier(CLK_LOCAL_MEM_FENCE);
+    for (int stride = WORK_GROUP / 2; stride > 0; stride >>= 1) {
+        if (lid < stride) {
+            sa[lid] += sa[lid + stride];
+            sb[lid] += sb[lid + stride];
+        }
+        barrier(CLK_LOCAL_MEM_FENCE);
+    }
+    if (lid == 0) {
+        partial[2 * get_group_id(0)] = sa[0];
+        partial[2 * get_group_id(0) + 1] = sb[0];
+    }
+}
+
+inline acc_t rowTimes(const int i, __global const int* rowStart, __global const int* column,
+                      __global const REAL* value, __global const acc_t* x)
+{
+    acc_t sum = 0;
+    for (int e = rowStart[i]; e < rowStart[i + 1]; ++e) sum += value[e] * x[column[e]];
+    return sum;
+}
+
+__kernel void jacobiInverse(const int n, __global const int* diagonalAt, __global const REAL* value,
+                            const int precondition, __global acc_t* inverseDiagonal)
+{
+    const int i = get_global_id(0);
+    if (i < n) inverseDiagonal[i] = precondition ? 1 / (acc_t)value[diagonalAt[i]] : 1;
+}
+
+/* r = b - A x; partials r.r and b.b. */
+__kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1)))
+void residual(const int n, __global const int* rowStart, __global const int* column, __global const REAL* value,
+              __global const acc_t* x, __global const acc_t* b, __global acc_t* r, __global acc_t* partial)
+{
+    __local acc_t sa[WORK_GROUP], sb[WORK_GROUP];
+    const int i = get_global_id(0);
+    acc_t rr = 0, bb = 0;
+    if (i < n) {
+        const acc_t ri = b[i] - rowTimes(i, rowStart, column, value, x);
+        r[i] = ri;
+        rr = ri * ri;
+        bb = b[i] * b[i];
+    }
+    groupSums(rr, bb, sa, sb, partial);
+}
+
+/* y = A x; partials a.y and y.y. */
+__kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1)))
+void multiply(const int n, __global const int* rowStart, __global const int* column, __global const REAL* value,
+              __global const acc_t* x, __global acc_t* y, __global const acc_t* a, __global acc_t* partial)
+{
+    __local acc_t sa[WORK_GROUP], sb[WORK_GROUP];
+    const int i = get_global_id(0);
+    acc_t ay = 0, yy = 0;
+    if (i < n) {
+        const acc_t yi = rowTimes(i, rowStart, column, value, x);
+        y[i] = yi;
+        ay = a[i] * yi;
+        yy = yi * yi;
+    }
+    groupSums(ay, yy, sa, sb, partial);
+}
+
+/* z = M^-1 r, partials r.z and r.r (the start of CG). */
+__kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1)))
+void precondition(const int n, __global const acc_t* r, __global const acc_t* inverseDiagonal, __global acc_t* z,
+                  __global acc_t* partial)
+{
+    __local acc_t sa[WORK_GROUP], sb[WORK_GROUP];
+    const int i = get_global_id(0);
+    acc_t rz = 0, rr = 0;
+    if (i < n) {
+        const acc_t zi = inverseDiagonal[i] * r[i];
+        z[i] = zi;
+        rz = r[i] * zi;
+        rr = r[i] * r[i];
+    }
+    groupSums(rz, rr, sa, sb, partial);
+}
+
+__kernel void copyVector(const int n, __global const acc_t* from, __global acc_t* to)
+{
+    const int i = get_global_id(0);
+    if (i < n) to[i] = from[i];
+}
+
+/* CG: x += alpha p, r -= alpha q, z = M^-1 r; partials r.z and r.r. */
+__kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1)))
+void cgUpdate(const int n, __global const acc_t* scalars, __global const acc_t* p, __global const acc_t* q,
+              __global const acc_t* inverseDiagonal, __global acc_t* x, __global acc_t* r, __global acc_t* z,
+              __global acc_t* partial)
+{
+    __local acc_t sa[WORK_GROUP], sb[WORK_GROUP];
+    const int i = get_global_id(0);
+    acc_t rz = 0, rr = 0;
+    if (i < n) {
+        const acc_t alpha = scalars[S_ALPHA];
+        x[i] += alpha * p[i];
+        const acc_t ri = r[i] - alpha * q[i];
+        r[i] = ri;
+        const acc_t zi = inverseDiagonal[i] * ri;
+        z[i] = zi;
+        rz = ri * zi;
+        rr = ri * ri;
+    }
+    groupSums(rz, rr, sa, sb, partial);
+}
+
+/* CG: p = z + beta p. */
+__kernel void cgDirection(const int n, __global const acc_t* scalars, __global const acc_t* z, __global acc_t* p)
+{
+    const int i = get_global_id(0);
+    if (i < n) p[i] = z[i] + scalars[S_BETA] * p[i];
+}
+
+/* BiCGSTAB: p = r + beta (p - omega v), y = M^-1 p. */
+__kernel void bicgDirection(const int n, __global const acc_t* scalars, __global const acc_t* r,
+                            __global const acc_t* v, __global const acc_t* inverseDiagonal, __global acc_t* p,
+                            __global acc_t* y)
+{
+    const int i = get_global_id(0);
+    if (i >= n) return;
+    const acc_t pi = r[i] + scalars[S_BETA] * (p[i] - scalars[S_OMEGA] * v[i]);
+    p[i] = pi;
+    y[i] = inverseDiagonal[i] * pi;
+}
+
+/* BiCGSTAB: s = r - alpha v, z = M^-1 s. */
+__kernel void bicgHalfStep(const int n, __global const acc_t* scalars, __global const acc_t* r,
+                           __global const acc_t* v, __global const acc_t* inverseDiagonal, __global acc_t* s,
+                           __global acc_t* z)
+{
+    const int i = get_global_id(0);
+    if (i >= n) return;
+    const acc_t si = r[i] - scalars[S_ALPHA] * v[i];
+    s[i] = si;
+    z[i] = inverseDiagonal[i] * si;
+}
+
+/* BiCGSTAB: x += alpha y + omega z, r = s - omega t; partials r0.r and r.r. */
+__kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1)))
+void bicgUpdate(const int n, __global const acc_t* scalars, __global const acc_t* y, __global const acc_t* z,
+                __global const acc_t* s, __global const acc_t* t, __global const acc_t* r0, __global acc_t* x,
+                __global acc_t* r, __global acc_t* partial)
+{
+    __local acc_t sa[WORK_GROUP], sb[WORK_GROUP];
+    const int i = get_global_id(0);
+    acc_t r0r = 0, rr = 0;
+    if (i < n) {
+        const acc_t alpha = scalars[S_ALPHA], omega = scalars[S_OMEGA];
+        x[i] += alpha * y[i] + omega * z[i];
+        const acc_t ri = s[i] - omega * t[i];
+        r[i] = ri;
+        r0r = r0[i] * ri;
+        rr = ri * ri;
+    }
+    groupSums(r0r, rr, sa, sb, partial);
+}
+
+/* One work-group: adds the partial sums of `groups` work-groups and updates the scalars. */
+__kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1)))
+void reduceScalars(const int groups, __global const acc_t* partial, const int operation, __global acc_t* scalars)
+{
+    __local acc_t sa[WORK_GROUP], sb[WORK_GROUP];
+    const int lid = get_local_id(0);
+    acc_t a = 0, b = 0;
+    for (int g = lid; g < groups; g += WORK_GROUP) {
+        a += partial[2 * g];
+        b += partial[2 * g + 1];
+    }
+    sa[lid] = a;
+    sb[lid] = b;
+    barrier(CLK_LOCAL_MEM_FENCE);
+    for (int stride = WORK_GROUP / 2; stride > 0; stride >>= 1) {
+        if (lid < stride) {
+            sa[lid] += sa[lid + stride];
+            sb[lid] += sb[lid + stride];
+        }
+        barrier(CLK_LOCAL_MEM_FENCE);
+    }
+    if (lid != 0) return;
+    a = sa[0];
+    b = sb[0];
+    switch (operation) {
+    case OP_RESIDUAL:
+        scalars[S_RR] = a;
+        scalars[S_BB] = b;
+        scalars[S_RHO] = a;
+        scalars[S_ALPHA] = 1;
+        scalars[S_OMEGA] = 1;
+        scalars[S_BETA] = 0;
+        break;
+    case OP_CG_START:
+        scalars[S_RZ] = a;
+        scalars[S_RR] = b;
+        break;
+    case OP_CG_ALPHA:
+        scalars[S_ALPHA] = a != 0 ? scalars[S_RZ] / a : 0;
+        break;
+    case OP_CG_BETA:
+        scalars[S_BETA] = scalars[S_RZ] != 0 ? a / scalars[S_RZ] : 0;
+        scalars[S_RZ] = a;
+        scalars[S_RR] = b;
+        break;
+    case OP_BICG_ALPHA:
+        scalars[S_ALPHA] = a != 0 ? scalars[S_RHO] / a : 0;
+        break;
+    case OP_BICG_OMEGA:
+        scalars[S_OMEGA] = b > 0 ? a / b : 0;
+        break;
+    case OP_BICG_RHO:
+        /* beta for the next direction from rho' = r0.r */
+        scalars[S_BETA] = scalars[S_RHO] != 0 && scalars[S_OMEGA] != 0
+                              ? (a / scalars[S_RHO]) * (scalars[S_ALPHA] / scalars[S_OMEGA]) : 0;
+        scalars[S_RHO] = a;
+        scalars[S_RR] = b;
+        break;
+    }
+}
+
+/* The particle array (REAL) to the solver's precision and back. */
+__kernel void toSolver(const int n, __global const REAL* from, __global acc_t* to)
+{
+    const int i = get_global_id(0);
+    if (i < n) to[i] = from[i];
+}
+
+__kernel void fromSolver(const int n, __global const acc_t* from, __global REAL* to)
+{
+    const int i = get_global_id(0);
+    if (i < n) to[i] = (REAL)from[i];
+}
