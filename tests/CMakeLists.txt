@@ -70,6 +70,9 @@ mps_test(validation_tests validation
   validation/ValidationRun.cpp
   validation/DamBreakValidationTest.cpp
   validation/HydrostaticValidationTest.cpp)
+if(MPS_WITH_OPENCL)
+  target_link_libraries(validation_tests PRIVATE mps_opencl)
+endif()
 
 # Benchmarks: time per particle-step, never pass/fail (./Alltest leaves them out).
 add_test(NAME benchmark.damBreak2D.cpu

@@ -91,7 +91,8 @@ Comparison compareWithMartinMoyce(const TutorialRun& run, double a, double l0) {
     c.frontFit = bestShift(front, table2, 3.0, 0.6);
     c.heightRaw = compareCurves(height, table6, tauEnd, 0);
     c.heightFit = bestShift(height, table6, tauEnd, 0.6);
-    std::printf("%s vs Martin & Moyce (n^2 = 2), a = %.3f m, l0 = a/%.0f:\n", run.dir.filename().c_str(), a, a / l0);
+    std::printf("%s on %s vs Martin & Moyce (n^2 = 2), a = %.3f m, l0 = a/%.0f:\n", run.dir.filename().c_str(),
+                run.backend.c_str(), a, a / l0);
     std::printf("  front Z(T), T <= 3:   RMS %.4f (%d points); with delay dT = %.2f: RMS %.4f\n", c.frontRaw.rms,
                 c.frontRaw.points, c.frontFit.shift, c.frontFit.rms);
     std::printf("  height H(tau), tau <= %.2f: RMS %.4f (%d points); with delay dtau = %.2f: RMS %.4f\n", tauEnd,
@@ -132,8 +133,10 @@ void expectWithinBounds(const Comparison& c) {
 
 }  // namespace
 
-TEST(DamBreak2D, FrontAndColumnHeightFollowMartinAndMoyce) {
-    const TutorialRun run = runTutorial("damBreak2D", "writeInterval 0.005;\n");
+class DamBreak2D : public testing::TestWithParam<std::string> {};
+
+TEST_P(DamBreak2D, FrontAndColumnHeightFollowMartinAndMoyce) {
+    const TutorialRun run = runTutorial("damBreak2D", GetParam(), "writeInterval 0.005;\n");
     ASSERT_EQ(run.status, 0) << run.log.substr(run.log.size() > 3000 ? run.log.size() - 3000 : 0);
     expectWithinBounds(compareWithMartinMoyce(run, 0.146, 0.00365));
 }
@@ -142,10 +145,10 @@ TEST(DamBreak2D, FrontAndColumnHeightFollowMartinAndMoyce) {
 // resolution (a = 0.1 m, l0 = a/25), with gamma 0.02, numberDensity surface
 // detection and CG: it must run to its end, keep every particle, give the
 // same agreement and the right pressure under the column as it is released.
-TEST(DamBreak2D, AColumnOfAnotherSizeWrittenFromTheContract) {
+TEST_P(DamBreak2D, AColumnOfAnotherSizeWrittenFromTheContract) {
     const std::string header = "FoamFile { version 2.0; format ascii; class dictionary; object x; }\n";
     const auto dir = writeCase(
-        "columnCollapse",
+        "columnCollapse-" + GetParam(),
         {{"system/controlDict",
           header + "startFrom startTime;\nstartTime 0;\nendTime 0.24;\ndeltaT 1e-4;\nadjustTimeStep yes;\n"
                    "maxCo 0.2;\nmaxDeltaT 4e-4;\nwriteControl adjustableRunTime;\nwriteInterval 0.004;\n"
@@ -165,7 +168,7 @@ TEST(DamBreak2D, AColumnOfAnotherSizeWrittenFromTheContract) {
                    "}\n"},
          {"constant/transportProperties", header + "rho 1000;\nnu 1e-6;\n"},
          {"constant/g", header + "dimensions [0 1 -2 0 0 0 0];\nvalue (0 -9.81 0);\n"}});
-    const TutorialRun run = runCase(dir);
+    const TutorialRun run = runCase(dir, GetParam());
     ASSERT_EQ(run.status, 0) << run.log.substr(run.log.size() > 3000 ? run.log.size() - 3000 : 0);
     EXPECT_NEAR(run.states.back().time, 0.24, 1e-12);
     expectWithinBounds(compareWithMartinMoyce(run, 0.1, 0.004));
@@ -188,3 +191,6 @@ TEST(DamBreak2D, AColumnOfAnotherSizeWrittenFromTheContract) {
                 sum / count, expected, 1000 * 9.81 * (0.2 - 0.006));
     EXPECT_NEAR(sum / count, expected, 0.05 * expected);
 }
+
+INSTANTIATE_TEST_SUITE_P(OnEveryBackend, DamBreak2D, testing::ValuesIn(validationBackends()),
+                         [](const testing::TestParamInfo<std::string>& info) { return info.param; });

@@ -17,8 +17,10 @@
 using namespace mps;
 using namespace mps::test;
 
-TEST(HydrostaticTank2D, ProbesGiveTheHydrostaticPressure) {
-    const TutorialRun run = runTutorial("hydrostaticTank2D");
+class HydrostaticTank2D : public testing::TestWithParam<std::string> {};
+
+TEST_P(HydrostaticTank2D, ProbesGiveTheHydrostaticPressure) {
+    const TutorialRun run = runTutorial("hydrostaticTank2D", GetParam());
     ASSERT_EQ(run.status, 0) << run.log.substr(run.log.size() > 3000 ? run.log.size() - 3000 : 0);
     constexpr double rho = 1000, g = 9.81, h = 0.2, l0 = 0.005;
 
@@ -60,8 +62,8 @@ TEST(HydrostaticTank2D, ProbesGiveTheHydrostaticPressure) {
         ++rows;
     }
     ASSERT_GT(rows, 1000);
-    std::printf("hydrostaticTank2D, t in [0.1, 0.5] s (%d steps); largest fluid speed %.4f m/s over the run\n", rows,
-                fastest);
+    std::printf("hydrostaticTank2D on %s, t in [0.1, 0.5] s (%d steps); largest fluid speed %.4f m/s over the run\n",
+                run.backend.c_str(), rows, fastest);
     for (int k = 0; k < 3; ++k) {
         const double expected = rho * g * (h - heights[k]), mean = sum[k] / rows;
         std::printf("  probe at y = %.4f m: mean %.1f Pa, expected %.1f Pa (%+.2f %%), range %.1f .. %.1f Pa\n",
@@ -74,3 +76,6 @@ TEST(HydrostaticTank2D, ProbesGiveTheHydrostaticPressure) {
     // The bound is 0.2 m/s, 14 % of the shallow-water wave speed sqrt(g h) = 1.4 m/s.
     EXPECT_LT(fastest, 0.2);
 }
+
+INSTANTIATE_TEST_SUITE_P(OnEveryBackend, HydrostaticTank2D, testing::ValuesIn(validationBackends()),
+                         [](const testing::TestParamInfo<std::string>& info) { return info.param; });

@@ -9,29 +9,54 @@
 #include "TestCase.hpp"
 #include "mps/ReferenceBackend.hpp"
 #include "mps/Simulation.hpp"
+#ifdef MPS_WITH_OPENCL
+#include "OpenCl.hpp"
+#endif
 
 namespace mps::test {
 
 namespace fs = std::filesystem;
 
-TutorialRun runTutorial(const std::string& name, const std::string& controlDictExtra) {
+std::vector<std::string> validationBackends() {
+#ifdef MPS_WITH_OPENCL
+    return {"cpu", "opencl"};
+#else
+    return {"cpu"};
+#endif
+}
+
+TutorialRun runTutorial(const std::string& name, const std::string& backend, const std::string& controlDictExtra) {
     TutorialRun run;
-    run.dir = freshDir("validation-" + name) / name;
+    run.dir = freshDir("validation-" + name + "-" + backend) / name;
     fs::create_directories(run.dir);
     const fs::path source = fs::path(MPS_TUTORIALS_DIR) / name;
     for (const char* sub : {"system", "constant"})
         fs::copy(source / sub, run.dir / sub, fs::copy_options::recursive);
     if (!controlDictExtra.empty()) std::ofstream(run.dir / "system/controlDict", std::ios::app) << controlDictExtra;
-    return runCase(run.dir);
+    return runCase(run.dir, backend);
 }
 
-TutorialRun runCase(const fs::path& dir) {
+TutorialRun runCase(const fs::path& dir, const std::string& backend) {
     TutorialRun run;
     run.dir = dir;
+    run.backend = backend;
     const Case c = readCase(run.dir);
     std::ostringstream log;
     run.status = runSimulation(
-        c, [](const StepConstants& k, std::ostream&) { return std::make_unique<ReferenceBackend>(k); }, log);
+        c,
+        [&](const StepConstants& k, std::ostream& out) -> std::unique_ptr<Backend> {
+#ifdef MPS_WITH_OPENCL
+            if (backend == "opencl") {
+                BackendSettings settings;
+                settings.type = "opencl";
+                settings.precision = "double";
+                return makeOpenClBackend(settings, k, {!c.motions.empty()}, out);
+            }
+#endif
+            (void)out;
+            return std::make_unique<ReferenceBackend>(k);
+        },
+        log);
     run.log = log.str();
     std::vector<fs::path> files;
     for (const auto& e : fs::directory_iterator(run.dir / "restart"))

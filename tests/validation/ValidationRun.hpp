@@ -13,6 +13,7 @@ namespace mps::test {
 
 struct TutorialRun {
     std::filesystem::path dir;
+    std::string backend;
     int status = -1;
     std::string log;
     std::vector<RestartState> states;  // every write, in time order
@@ -21,10 +22,15 @@ struct TutorialRun {
 // Copies tutorials/<name> (system/ and constant/ only) to a fresh folder,
 // applies `controlDictExtra` (entries appended to controlDict, which override
 // earlier ones) and runs it.
-TutorialRun runTutorial(const std::string& name, const std::string& controlDictExtra = "");
+// `backend` is cpu (the reference) or opencl (the default device, double).
+TutorialRun runTutorial(const std::string& name, const std::string& backend,
+                        const std::string& controlDictExtra = "");
 
 // Runs the case in `dir` and reads its states back.
-TutorialRun runCase(const std::filesystem::path& dir);
+TutorialRun runCase(const std::filesystem::path& dir, const std::string& backend);
+
+// The backends validation runs on: cpu, and opencl where it is built.
+std::vector<std::string> validationBackends();
 
 // Reads a validation CSV of tests/validation/data (comment lines start with #,
 // one header line): the first two columns.
