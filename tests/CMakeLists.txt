@@ -44,9 +44,10 @@ if(MPS_WITH_OPENCL)
 endif()
 
 # Every tutorial, briefly, on the default device (OpenFOAM-style Alltest).
-foreach(tutorial damBreak2D hydrostaticTank2D)
+set(damBreak3D_END 0.0002)  # 583k particles: two steps
+foreach(tutorial damBreak2D hydrostaticTank2D damBreak3D)
   add_test(NAME tutorial.${tutorial}
-           COMMAND ${CMAKE_COMMAND} -DSOLVER=$<TARGET_FILE:mpsSolver>
+           COMMAND ${CMAKE_COMMAND} -DSOLVER=$<TARGET_FILE:mpsSolver> -DEND=${${tutorial}_END}
                    -DSOURCE=${PROJECT_SOURCE_DIR}/tutorials/${tutorial}
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/tutorials/${tutorial}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/RunTutorial.cmake)
@@ -80,3 +81,7 @@ add_test(NAME benchmark.damBreak2D.cpu
                  ${PROJECT_SOURCE_DIR}/tutorials/damBreak2D ${CMAKE_CURRENT_BINARY_DIR}/benchmarks/damBreak2D
                  -backend cpu)
 set_tests_properties(benchmark.damBreak2D.cpu PROPERTIES LABELS benchmark)
+if(MPS_WITH_OPENCL)
+  add_executable(deviceBandwidth benchmarks/deviceBandwidth.cpp)
+  target_link_libraries(deviceBandwidth PRIVATE mps_opencl OpenCL::OpenCL)
+endif()

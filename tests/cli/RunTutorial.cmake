@@ -1,8 +1,11 @@
-# Copies a tutorial to WORK, runs SOLVER on it for a few steps and checks
+# Copies a tutorial to WORK, runs SOLVER on it to END (default 0.002 s) and checks
 # that the time series was written.
 file(REMOVE_RECURSE "${WORK}")
 file(COPY "${SOURCE}/" DESTINATION "${WORK}")
-execute_process(COMMAND "${SOLVER}" -case "${WORK}" -endTime 0.002
+if(NOT END)
+  set(END 0.002)
+endif()
+execute_process(COMMAND "${SOLVER}" -case "${WORK}" -endTime ${END}
                 RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT status EQUAL 0)
   message(FATAL_ERROR "mpsSolver failed (${status}):\n${out}\n${err}")
