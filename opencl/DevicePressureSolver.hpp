@@ -22,11 +22,14 @@ struct DeviceCsr {
 template <class Real, class Acc>
 class DevicePressureSolver {
 public:
-    DevicePressureSolver(DeviceProgram& program, const PressureSolverSettings& settings, std::size_t n)
-        : program_(program), settings_(settings), n_(n), groups_(program.groupsFor(n)) {
+    // `rowLanes`: work-items per matrix row in the product (ROW_LANES of linalg.cl).
+    DevicePressureSolver(DeviceProgram& program, const PressureSolverSettings& settings, std::size_t n,
+                         std::size_t rowLanes)
+        : program_(program), settings_(settings), n_(n), groups_(program.groupsFor(n)),
+          multiplyGroups_(program.groupsFor(n * rowLanes)), rowLanes_(rowLanes) {
         for (cl::Buffer* b : {&x_, &b_, &r_, &r0_, &p_, &q_, &s_, &t_, &y_, &z_, &inverseDiagonal_})
             *b = program.buffer<Acc>(n);
-        partial_ = program.buffer<Acc>(2 * groups_);
+        partial_ = program.buffer<Acc>(2 * std::max(groups_, multiplyGroups_));
         scalars_ = program.buffer<Acc>(8);
     }
 
@@ -67,25 +70,40 @@ private:
         }
         for (int it = 1; it <= settings_.maxIter; ++it) {
             if (cg) {
-                program_.run("multiply", n_, n, A.rowStart, A.column, A.value, p_, q_, p_, partial_);
-                reduce(OP_CG_ALPHA);
+                multiply(A, p_, q_, p_);
+                reduce(OP_CG_ALPHA, multiplyGroups_);
                 program_.run("cgUpdate", n_, n, scalars_, p_, q_, inverseDiagonal_, x, r_, z_, partial_);
                 reduce(OP_CG_BETA);
             } else {
                 program_.run("bicgDirection", n_, n, scalars_, r_, q_, inverseDiagonal_, p_, y_);
-                program_.run("multiply", n_, n, A.rowStart, A.column, A.value, y_, q_, r0_, partial_);
-                reduce(OP_BICG_ALPHA);
+                multiply(A, y_, q_, r0_);
+                reduce(OP_BICG_ALPHA, multiplyGroups_);
                 program_.run("bicgHalfStep", n_, n, scalars_, r_, q_, inverseDiagonal_, s_, z_);
-                program_.run("multiply", n_, n, A.rowStart, A.column, A.value, z_, t_, s_, partial_);
-                reduce(OP_BICG_OMEGA);
+                multiply(A, z_, t_, s_);
+                reduce(OP_BICG_OMEGA, multiplyGroups_);
                 program_.run("bicgUpdate", n_, n, scalars_, y_, z_, s_, t_, r0_, x, r_, partial_);
                 reduce(OP_BICG_RHO);
             }
             report.iterations = it;
-            const double rr = static_cast<double>(program_.read<Acc>(scalars_, 8)[S_RR]);
-            if (!(rr > stop)) break;  // converged, or not finite
+            // The residual of this iteration comes back while the next one runs:
+            // the device never waits for the host, at the cost of one iteration
+            // past convergence.
+            const int slot = it % 2;
+            program_.queue.enqueueReadBuffer(scalars_, CL_FALSE, S_RR * sizeof(Acc), sizeof(Acc), &residual_[slot],
+                                             nullptr, &read_[slot]);
             if (cg) program_.run("cgDirection", n_, n, scalars_, z_, p_);
+            if (it > 1) {
+                read_[1 - slot].wait();
+                if (!(static_cast<double>(residual_[1 - slot]) > stop)) {  // converged, or not finite
+                    // CG's extra iteration only lowers the error; BiCGSTAB's can raise it: take it back.
+                    if (!cg) program_.run("bicgUndo", n_, n, scalars_, y_, z_, x);
+                    report.iterations = it - (cg ? 0 : 1);
+                    break;
+                }
+            }
+            if (it == settings_.maxIter) read_[slot].wait();
         }
+        program_.queue.finish();
         report.finalResidual = trueResidual(A, b, x);
         report.converged = report.finalResidual <= 1.5 * target;
         return report;
@@ -95,9 +113,15 @@ private:
     enum { S_ALPHA = 0, S_BETA, S_OMEGA, S_RHO, S_RZ, S_RR, S_BB };
     enum { OP_RESIDUAL = 0, OP_CG_ALPHA, OP_CG_BETA, OP_CG_START, OP_BICG_ALPHA, OP_BICG_OMEGA, OP_BICG_RHO };
 
-    void reduce(int operation) {
-        program_.run("reduceScalars", program_.workGroup, static_cast<cl_int>(groups_), partial_,
+    void reduce(int operation, std::size_t groups = 0) {
+        program_.run("reduceScalars", program_.workGroup, static_cast<cl_int>(groups ? groups : groups_), partial_,
                      static_cast<cl_int>(operation), scalars_);
+    }
+
+    // out = A in; partials a.out and out.out.
+    void multiply(const DeviceCsr& A, const cl::Buffer& in, cl::Buffer& out, const cl::Buffer& a) {
+        program_.run("multiply", n_ * rowLanes_, static_cast<cl_int>(n_), A.rowStart, A.column, A.value, in, out, a,
+                     partial_);
     }
 
     // r = b - A x; returns |r| / |b| and starts the scalars.
@@ -112,9 +136,11 @@ private:
 
     DeviceProgram& program_;
     PressureSolverSettings settings_;
-    std::size_t n_, groups_;
+    std::size_t n_, groups_, multiplyGroups_, rowLanes_;
     double bb_ = 0;
     cl::Buffer x_, b_, r_, r0_, p_, q_, s_, t_, y_, z_, inverseDiagonal_, partial_, scalars_;
+    Acc residual_[2] = {0, 0};  // r.r of the last two iterations, read back without waiting
+    cl::Event read_[2];
 };
 
 }  // namespace mps

@@ -28,12 +28,19 @@ namespace {
 enum RealArray { X, Y, Z, U, V, W, P, N_STAR, HOME_X, HOME_Y, HOME_Z, REAL_ARRAYS };
 enum IntArray { TYPE, ID, MOTION, SURFACE, INT_ARRAYS };
 
+// Work-items per matrix row in the product: one on a CPU; on a GPU enough
+// that a row's ~30 (2D) or ~120 (3D) entries are read in coalesced runs.
+std::size_t rowLanesFor(const cl::Device& device, int dimensions) {
+    if (!(device.getInfo<CL_DEVICE_TYPE>() & CL_DEVICE_TYPE_GPU)) return 1;
+    return dimensions == 3 ? 32 : 8;
+}
+
 std::string buildOptions(const StepConstants& k, const KernelFeatures& f, bool isDouble, bool accDouble,
-                         std::size_t workGroup) {
+                         std::size_t workGroup, std::size_t rowLanes) {
     const MpsModel& m = k.model;
     std::ostringstream o;
     o << "-cl-std=CL1.2 -DREAL=" << (isDouble ? "double" : "float") << " -DDIM=" << k.dimensions
-      << " -DWORK_GROUP=" << workGroup;
+      << " -DWORK_GROUP=" << workGroup << " -DROW_LANES=" << rowLanes;
     if (accDouble) o << " -DHAS_FP64";
     if (f.motion) o << " -DHAS_MOTION";
     if (m.nu > 0) o << " -DHAS_VISCOSITY";
@@ -61,12 +68,13 @@ public:
                   std::ostream& log)
         : k_(constants),
           features_(features),
+          rowLanes_(rowLanesFor(choice.device, constants.dimensions)),
           program_(choice.device, kernelFiles(isAccDouble),
-                   buildOptions(constants, features, isDouble, isAccDouble, workGroupFor(choice.device)),
+                   buildOptions(constants, features, isDouble, isAccDouble, workGroupFor(choice.device), rowLanes_),
                    workGroupFor(choice.device)) {
         if (constants.model.spacing <= 0) throw std::logic_error("the OpenCL backend needs an MPS model");
         log << "Kernel build: " << program_.buildSeconds << " s ("
-            << buildOptions(constants, features, isDouble, isAccDouble, program_.workGroup) << ")\n";
+            << buildOptions(constants, features, isDouble, isAccDouble, program_.workGroup, rowLanes_) << ")\n";
         description_ = "OpenCL: " + deviceName(choice.device) + " (" +
                        choice.platform.getInfo<CL_PLATFORM_NAME>().c_str() + "), " +
                        (isDouble ? "double" : isAccDouble ? "single (sums in double)" : "single");
@@ -103,7 +111,7 @@ public:
         groups_ = program_.groupsFor(count_);
         groupSpeed_ = program_.buffer<Real>(groups_);
         groupBad_ = program_.buffer<cl_int>(groups_);
-        solver_.emplace(program_, k_.model.solver, count_);
+        solver_.emplace(program_, k_.model.solver, count_, rowLanes_);
         if (count_ == 0) return;
         sortByCell();
         numberDensity();
@@ -183,9 +191,10 @@ private:
 
     StepConstants k_;
     KernelFeatures features_;
+    std::size_t rowLanes_;
     DeviceProgram program_;
     std::string description_;
-    std::size_t count_ = 0, groups_ = 1, capacity_ = 0;
+    std::size_t count_ = 0, groups_ = 1, capacity_ = 0, entries_ = 0;
     std::vector<std::int32_t> types_;  // by id, fixed for the run
     cl::Buffer real_[REAL_ARRAYS], next_[REAL_ARRAYS], good_[REAL_ARRAYS];
     cl::Buffer int_[INT_ARRAYS], nextInt_[INT_ARRAYS], goodInt_[INT_ARRAYS];
@@ -266,6 +275,7 @@ StepReport OpenClBackend<Real, Acc>::advance(double dt, const std::vector<Motion
         PhaseTimers::Scope scope(phases_, "PPE solve");
         // The guess is the last pressure, zero on p = 0 rows (as on the cpu).
         report.pressure = solver_->solve(csr_, rhs_, real_[P]);
+        report.pressure.matrixEntries = entries_;
         if (m.clampNegativePressure) program_.run("clampNegative", count_, n(), real_[P]);
         program_.queue.finish();
     }
@@ -298,6 +308,7 @@ void OpenClBackend<Real, Acc>::assemblePressureEquation(double dt) {
     rowScan_.exclusive(program_, rowCount_, csr_.rowStart, count_ + 1);
     cl_int entries = 0;
     program_.queue.enqueueReadBuffer(csr_.rowStart, CL_TRUE, count_ * sizeof(cl_int), sizeof(cl_int), &entries);
+    entries_ = static_cast<std::size_t>(entries);
     if (static_cast<std::size_t>(entries) > capacity_) {  // grows by a quarter, so it settles quickly
         capacity_ = static_cast<std::size_t>(entries) + static_cast<std::size_t>(entries) / 4;
         csr_.column = program_.buffer<cl_int>(capacity_);
@@ -401,8 +412,8 @@ template <class Real, class Acc>
 std::vector<std::vector<int>> neighboursOnDevice(const DeviceChoice& choice, const StepConstants& k,
                                                  const Particles& s, double radius) {
     const std::size_t wg = std::min<std::size_t>(256, choice.device.getInfo<CL_DEVICE_MAX_WORK_GROUP_SIZE>());
-    DeviceProgram program(choice.device, kernelFiles(sizeof(Acc) == 8), buildOptions(k, {}, sizeof(Real) == 8,
-                                                                                       sizeof(Acc) == 8, wg), wg);
+    DeviceProgram program(choice.device, kernelFiles(sizeof(Acc) == 8),
+                          buildOptions(k, {}, sizeof(Real) == 8, sizeof(Acc) == 8, wg, 1), wg);
     const std::size_t n = s.size();
     cl::Buffer xyz[3], id = program.buffer<cl_int>(n), sorted[3], sortedId = program.buffer<cl_int>(n);
     const std::vector<double>* coords[3] = {&s.x, &s.y, &s.z};
@@ -435,8 +446,9 @@ PressureSolveReport solveOnDevice(const DeviceChoice& choice, const PressureSolv
     const std::size_t wg = std::min<std::size_t>(256, choice.device.getInfo<CL_DEVICE_MAX_WORK_GROUP_SIZE>());
     StepConstants k;
     k.model.spacing = 1;
+    const std::size_t lanes = rowLanesFor(choice.device, 2);
     DeviceProgram program(choice.device, kernelFiles(sizeof(Acc) == 8),
-                          buildOptions(k, {}, sizeof(Real) == 8, sizeof(Acc) == 8, wg), wg);
+                          buildOptions(k, {}, sizeof(Real) == 8, sizeof(Acc) == 8, wg, lanes), wg);
     const std::size_t n = sys.rows();
     std::vector<cl_int> diagonalAt(n, 0);
     for (std::size_t i = 0; i < n; ++i)
@@ -451,7 +463,7 @@ PressureSolveReport solveOnDevice(const DeviceChoice& choice, const PressureSolv
     cl::Buffer b = program.buffer<Real>(n), x = program.buffer<Real>(n);
     program.write(b, std::vector<Real>(sys.rhs.begin(), sys.rhs.end()));
     program.write(x, std::vector<Real>(p.begin(), p.end()));
-    DevicePressureSolver<Real, Acc> solver(program, settings, n);
+    DevicePressureSolver<Real, Acc> solver(program, settings, n, lanes);
     const PressureSolveReport report = solver.solve(A, b, x);
     const std::vector<Real> solution = program.read<Real>(x, n);
     p.assign(solution.begin(), solution.end());

@@ -39,6 +39,7 @@ struct PressureSolveReport {
     double finalResidual = 0;
     int iterations = 0;
     bool converged = true;
+    std::size_t matrixEntries = 0;  // nonzeros of A
 };
 
 // What a step reports back: the one small read-back per step.

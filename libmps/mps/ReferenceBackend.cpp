@@ -93,6 +93,7 @@ StepReport ReferenceBackend::advance(double dt, const std::vector<MotionState>& 
         {
             PhaseTimers::Scope scope(phases_, "PPE solve");
             report.pressure = solver_->solve(system_, s.p);
+            report.pressure.matrixEntries = system_.value.size();
             if (m.clampNegativePressure)
                 for (double& p : s.p) p = std::max(p, 0.0);
         }

@@ -77,6 +77,7 @@ private:
     double lastWritten_ = -1e300;
     double maxSpeed_ = 0;
     double startTime_ = 0;
+    long firstStep_ = 0;  // the step this run started from
     std::chrono::steady_clock::time_point wallStart_;
     double nextProgress_ = 0;
 };
@@ -138,6 +139,7 @@ void Run::start(const BackendFactory& makeBackend) {
         clearEarlierOutput(case_);
         clock_.emplace(control, case_.particles.spacing, control.startTime, 0, control.deltaT);
     }
+    firstStep_ = clock_->step();
     backend_->setState(particles_);
     backend_->getState(particles_);  // n and surface of the initial state
     backend_->keepGoodState();
@@ -192,6 +194,8 @@ void Run::logStep(const StepReport& report) {
     if (p.solved) {
         log_ << case_.pressureSolver.solver << ":  Solving for p, Initial residual = " << p.initialResidual
              << ", Final residual = " << p.finalResidual << ", No Iterations " << p.iterations << "\n";
+        if (clock_->step() == firstStep_ + 1)
+            log_ << "PPE matrix: " << particles_.size() << " rows, " << p.matrixEntries << " nonzeros\n";
         if (!p.converged)
             log_ << "Warning: the pressure solve did not converge in maxIter " << case_.pressureSolver.maxIter
                  << " (residual " << p.finalResidual << ")\n";

@@ -78,20 +78,46 @@ void residual(const int n, __global const int* rowStart, __global const int* col
     groupSums(rr, bb, sa, sb, partial);
 }
 
-/* y = A x; partials a.y and y.y. */
+/* y = A x; partials a.y and y.y. ROW_LANES work-items share a row (1 on
+ * CPUs; on GPUs enough that a row's entries are read in coalesced runs),
+ * adding their parts in local memory. */
+#ifndef ROW_LANES
+#define ROW_LANES 1
+#endif
 __kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1)))
 void multiply(const int n, __global const int* rowStart, __global const int* column, __global const REAL* value,
               __global const acc_t* x, __global acc_t* y, __global const acc_t* a, __global acc_t* partial)
 {
     __local acc_t sa[WORK_GROUP], sb[WORK_GROUP];
-    const int i = get_global_id(0);
+    const int lid = get_local_id(0);
+    const int i = get_global_id(0) / ROW_LANES;
     acc_t ay = 0, yy = 0;
+#if ROW_LANES == 1
     if (i < n) {
         const acc_t yi = rowTimes(i, rowStart, column, value, x);
         y[i] = yi;
         ay = a[i] * yi;
         yy = yi * yi;
     }
+#else
+    const int lane = lid % ROW_LANES;
+    acc_t sum = 0;
+    if (i < n)
+        for (int e = rowStart[i] + lane; e < rowStart[i + 1]; e += ROW_LANES) sum += value[e] * x[column[e]];
+    sa[lid] = sum;
+    barrier(CLK_LOCAL_MEM_FENCE);
+    for (int stride = ROW_LANES / 2; stride > 0; stride >>= 1) {
+        if (lane < stride) sa[lid] += sa[lid + stride];
+        barrier(CLK_LOCAL_MEM_FENCE);
+    }
+    if (lane == 0 && i < n) {
+        const acc_t yi = sa[lid];
+        y[i] = yi;
+        ay = a[i] * yi;
+        yy = yi * yi;
+    }
+    barrier(CLK_LOCAL_MEM_FENCE);
+#endif
     groupSums(ay, yy, sa, sb, partial);
 }
 
@@ -263,4 +289,13 @@ __kernel void fromSolver(const int n, __global const acc_t* from, __global REAL*
 {
     const int i = get_global_id(0);
     if (i < n) to[i] = (REAL)from[i];
+}
+
+/* BiCGSTAB: takes back the last x += alpha y + omega z, for the iteration
+ * the host runs past convergence while it waits for the residual. */
+__kernel void bicgUndo(const int n, __global const acc_t* scalars, __global const acc_t* y,
+                       __global const acc_t* z, __global acc_t* x)
+{
+    const int i = get_global_id(0);
+    if (i < n) x[i] -= scalars[S_ALPHA] * y[i] + scalars[S_OMEGA] * z[i];
 }

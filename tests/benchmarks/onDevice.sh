@@ -15,7 +15,7 @@ cmake --build build-device -j 16 > "$out/build.log" 2>&1 || { grep -E "error" -A
 build-device/solvers/mpsSolver/mpsSolver -listDevices
 build-device/tests/deviceBandwidth NVIDIA
 (cd build-device && ctest -LE "validation|benchmark" -j 8 > "$out/ctest.log" 2>&1); tail -4 "$out/ctest.log"; grep -E "Failed|\*\*\*" "$out/ctest.log" | head
-build-device/tests/opencl_tests 2>&1 | grep "largest difference"
+build-device/tests/opencl_tests 2>&1 | grep -E "largest difference|FAILED"
 solver=build-device/solvers/mpsSolver/mpsSolver
 for run in "NVIDIA single" "NVIDIA double" "Portable single"; do
     set -- $run
@@ -24,5 +24,8 @@ for run in "NVIDIA single" "NVIDIA double" "Portable single"; do
     grep -E "^Kernel build|^Backend" "/tmp/damBreak3D-$1-$2/log.mpsSolver"
     cp "/tmp/damBreak3D-$1-$2/log.mpsSolver" "$out/damBreak3D-$1-$2.log"
 done
+echo "== damBreak3D on the cpu reference (serial), 3 steps"
+tests/benchmarks/particleStep.sh $solver tutorials/damBreak3D /tmp/damBreak3D-cpu -backend cpu -endTime 0.00036
+grep -m1 "PPE matrix" /tmp/damBreak3D-NVIDIA-single/log.mpsSolver
 echo "== damBreak2D on NVIDIA, double (the tutorial as shipped)"
 tests/benchmarks/particleStep.sh $solver tutorials/damBreak2D /tmp/damBreak2D-gpu -platform NVIDIA
