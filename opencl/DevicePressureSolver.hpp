@@ -22,14 +22,11 @@ struct DeviceCsr {
 template <class Real, class Acc>
 class DevicePressureSolver {
 public:
-    // `rowLanes`: work-items per matrix row in the product (ROW_LANES of linalg.cl).
-    DevicePressureSolver(DeviceProgram& program, const PressureSolverSettings& settings, std::size_t n,
-                         std::size_t rowLanes)
-        : program_(program), settings_(settings), n_(n), groups_(program.groupsFor(n)),
-          multiplyGroups_(program.groupsFor(n * rowLanes)), rowLanes_(rowLanes) {
+    DevicePressureSolver(DeviceProgram& program, const PressureSolverSettings& settings, std::size_t n)
+        : program_(program), settings_(settings), n_(n), groups_(program.groupsFor(n)) {
         for (cl::Buffer* b : {&x_, &b_, &r_, &r0_, &p_, &q_, &s_, &t_, &y_, &z_, &inverseDiagonal_})
             *b = program.buffer<Acc>(n);
-        partial_ = program.buffer<Acc>(2 * std::max(groups_, multiplyGroups_));
+        partial_ = program.buffer<Acc>(2 * groups_);
         scalars_ = program.buffer<Acc>(8);
     }
 
@@ -71,16 +68,16 @@ private:
         for (int it = 1; it <= settings_.maxIter; ++it) {
             if (cg) {
                 multiply(A, p_, q_, p_);
-                reduce(OP_CG_ALPHA, multiplyGroups_);
+                reduce(OP_CG_ALPHA);
                 program_.run("cgUpdate", n_, n, scalars_, p_, q_, inverseDiagonal_, x, r_, z_, partial_);
                 reduce(OP_CG_BETA);
             } else {
                 program_.run("bicgDirection", n_, n, scalars_, r_, q_, inverseDiagonal_, p_, y_);
                 multiply(A, y_, q_, r0_);
-                reduce(OP_BICG_ALPHA, multiplyGroups_);
+                reduce(OP_BICG_ALPHA);
                 program_.run("bicgHalfStep", n_, n, scalars_, r_, q_, inverseDiagonal_, s_, z_);
                 multiply(A, z_, t_, s_);
-                reduce(OP_BICG_OMEGA, multiplyGroups_);
+                reduce(OP_BICG_OMEGA);
                 program_.run("bicgUpdate", n_, n, scalars_, y_, z_, s_, t_, r0_, x, r_, partial_);
                 reduce(OP_BICG_RHO);
             }
@@ -113,15 +110,14 @@ private:
     enum { S_ALPHA = 0, S_BETA, S_OMEGA, S_RHO, S_RZ, S_RR, S_BB };
     enum { OP_RESIDUAL = 0, OP_CG_ALPHA, OP_CG_BETA, OP_CG_START, OP_BICG_ALPHA, OP_BICG_OMEGA, OP_BICG_RHO };
 
-    void reduce(int operation, std::size_t groups = 0) {
-        program_.run("reduceScalars", program_.workGroup, static_cast<cl_int>(groups ? groups : groups_), partial_,
+    void reduce(int operation) {
+        program_.run("reduceScalars", program_.workGroup, static_cast<cl_int>(groups_), partial_,
                      static_cast<cl_int>(operation), scalars_);
     }
 
     // out = A in; partials a.out and out.out.
     void multiply(const DeviceCsr& A, const cl::Buffer& in, cl::Buffer& out, const cl::Buffer& a) {
-        program_.run("multiply", n_ * rowLanes_, static_cast<cl_int>(n_), A.rowStart, A.column, A.value, in, out, a,
-                     partial_);
+        program_.run("multiply", n_, static_cast<cl_int>(n_), A.rowStart, A.column, A.value, in, out, a, partial_);
     }
 
     // r = b - A x; returns |r| / |b| and starts the scalars.
@@ -136,7 +132,7 @@ private:
 
     DeviceProgram& program_;
     PressureSolverSettings settings_;
-    std::size_t n_, groups_, multiplyGroups_, rowLanes_;
+    std::size_t n_, groups_;
     double bb_ = 0;
     cl::Buffer x_, b_, r_, r0_, p_, q_, s_, t_, y_, z_, inverseDiagonal_, partial_, scalars_;
     Acc residual_[2] = {0, 0};  // r.r of the last two iterations, read back without waiting

@@ -29,8 +29,9 @@ std::unique_ptr<Backend> makeOpenClBackend(const BackendSettings& settings, cons
 // of each particle by the device cell list (cells of the model's largest radius)...
 std::vector<std::vector<int>> openClNeighbours(const BackendSettings& settings, const StepConstants& constants,
                                                const Particles& particles, double radius);
-// ... and the device CG/BiCGSTAB on a given system (`p`: guess in, solution out).
+// ... and the device CG/BiCGSTAB on a given system (`p`: guess in, solution out),
+// with `rowLanes` work-items per matrix row (0: the device's choice).
 PressureSolveReport openClSolve(const BackendSettings& settings, const PressureSolverSettings& solver,
-                                const PressureSystem& system, std::vector<double>& p);
+                                const PressureSystem& system, std::vector<double>& p, std::size_t rowLanes = 0);
 
 }  // namespace mps

@@ -111,7 +111,7 @@ public:
         groups_ = program_.groupsFor(count_);
         groupSpeed_ = program_.buffer<Real>(groups_);
         groupBad_ = program_.buffer<cl_int>(groups_);
-        solver_.emplace(program_, k_.model.solver, count_, rowLanes_);
+        solver_.emplace(program_, k_.model.solver, count_);
         if (count_ == 0) return;
         sortByCell();
         numberDensity();
@@ -442,11 +442,11 @@ std::vector<std::vector<int>> neighboursOnDevice(const DeviceChoice& choice, con
 
 template <class Real, class Acc>
 PressureSolveReport solveOnDevice(const DeviceChoice& choice, const PressureSolverSettings& settings,
-                                  const PressureSystem& sys, std::vector<double>& p) {
+                                  const PressureSystem& sys, std::vector<double>& p, std::size_t rowLanes) {
     const std::size_t wg = std::min<std::size_t>(256, choice.device.getInfo<CL_DEVICE_MAX_WORK_GROUP_SIZE>());
     StepConstants k;
     k.model.spacing = 1;
-    const std::size_t lanes = rowLanesFor(choice.device, 2);
+    const std::size_t lanes = rowLanes ? rowLanes : rowLanesFor(choice.device, 2);
     DeviceProgram program(choice.device, kernelFiles(sizeof(Acc) == 8),
                           buildOptions(k, {}, sizeof(Real) == 8, sizeof(Acc) == 8, wg, lanes), wg);
     const std::size_t n = sys.rows();
@@ -463,7 +463,7 @@ PressureSolveReport solveOnDevice(const DeviceChoice& choice, const PressureSolv
     cl::Buffer b = program.buffer<Real>(n), x = program.buffer<Real>(n);
     program.write(b, std::vector<Real>(sys.rhs.begin(), sys.rhs.end()));
     program.write(x, std::vector<Real>(p.begin(), p.end()));
-    DevicePressureSolver<Real, Acc> solver(program, settings, n, lanes);
+    DevicePressureSolver<Real, Acc> solver(program, settings, n);
     const PressureSolveReport report = solver.solve(A, b, x);
     const std::vector<Real> solution = program.read<Real>(x, n);
     p.assign(solution.begin(), solution.end());
@@ -480,10 +480,10 @@ std::vector<std::vector<int>> openClNeighbours(const BackendSettings& settings, 
 }
 
 PressureSolveReport openClSolve(const BackendSettings& settings, const PressureSolverSettings& solver,
-                                const PressureSystem& system, std::vector<double>& p) {
+                                const PressureSystem& system, std::vector<double>& p, std::size_t rowLanes) {
     const DeviceChoice choice = chooseDevice(settings);
-    if (settings.precision == "double") return solveOnDevice<double, double>(choice, solver, system, p);
-    return solveOnDevice<float, double>(choice, solver, system, p);
+    if (settings.precision == "double") return solveOnDevice<double, double>(choice, solver, system, p, rowLanes);
+    return solveOnDevice<float, double>(choice, solver, system, p, rowLanes);
 }
 
 std::unique_ptr<Backend> makeOpenClBackend(const BackendSettings& settings, const StepConstants& constants,

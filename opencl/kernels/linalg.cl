@@ -78,7 +78,8 @@ void residual(const int n, __global const int* rowStart, __global const int* col
     groupSums(rr, bb, sa, sb, partial);
 }
 
-/* y = A x; partials a.y and y.y. ROW_LANES work-items share a row (1 on
+/* y = A x; partials a.y and y.y. Work-group g multiplies rows
+ * [g WORK_GROUP, (g + 1) WORK_GROUP), ROW_LANES work-items to a row (1 on
  * CPUs; on GPUs enough that a row's entries are read in coalesced runs),
  * adding their parts in local memory. */
 #ifndef ROW_LANES
@@ -90,9 +91,9 @@ void multiply(const int n, __global const int* rowStart, __global const int* col
 {
     __local acc_t sa[WORK_GROUP], sb[WORK_GROUP];
     const int lid = get_local_id(0);
-    const int i = get_global_id(0) / ROW_LANES;
     acc_t ay = 0, yy = 0;
 #if ROW_LANES == 1
+    const int i = get_global_id(0);
     if (i < n) {
         const acc_t yi = rowTimes(i, rowStart, column, value, x);
         y[i] = yi;
@@ -101,22 +102,26 @@ void multiply(const int n, __global const int* rowStart, __global const int* col
     }
 #else
     const int lane = lid % ROW_LANES;
-    acc_t sum = 0;
-    if (i < n)
-        for (int e = rowStart[i] + lane; e < rowStart[i + 1]; e += ROW_LANES) sum += value[e] * x[column[e]];
-    sa[lid] = sum;
-    barrier(CLK_LOCAL_MEM_FENCE);
-    for (int stride = ROW_LANES / 2; stride > 0; stride >>= 1) {
-        if (lane < stride) sa[lid] += sa[lid + stride];
+    for (int first = get_group_id(0) * WORK_GROUP; first < (get_group_id(0) + 1) * WORK_GROUP;
+         first += WORK_GROUP / ROW_LANES) {
+        const int i = first + lid / ROW_LANES;
+        acc_t sum = 0;
+        if (i < n)
+            for (int e = rowStart[i] + lane; e < rowStart[i + 1]; e += ROW_LANES) sum += value[e] * x[column[e]];
+        sa[lid] = sum;
+        barrier(CLK_LOCAL_MEM_FENCE);
+        for (int stride = ROW_LANES / 2; stride > 0; stride >>= 1) {
+            if (lane < stride) sa[lid] += sa[lid + stride];
+            barrier(CLK_LOCAL_MEM_FENCE);
+        }
+        if (lane == 0 && i < n) {
+            const acc_t yi = sa[lid];
+            y[i] = yi;
+            ay += a[i] * yi;
+            yy += yi * yi;
+        }
         barrier(CLK_LOCAL_MEM_FENCE);
     }
-    if (lane == 0 && i < n) {
-        const acc_t yi = sa[lid];
-        y[i] = yi;
-        ay = a[i] * yi;
-        yy = yi * yi;
-    }
-    barrier(CLK_LOCAL_MEM_FENCE);
 #endif
     groupSums(ay, yy, sa, sb, partial);
 }

@@ -2,7 +2,7 @@
 # Everything the GPU machine does in one call: build, the test suite on its
 # GPU, then damBreak3D (583k particles) on the GPU in single and double and
 # on PoCL's CPU device, with the time per phase. Run from the repository root.
-#   tests/benchmarks/onDevice.sh [endTime]
+#   tests/benchmarks/onDevice.sh [endTime]    (QUICK=1: the GPU timings only)
 set -uo pipefail
 end="${1:-0.01}"
 out="${OUT:-/tmp/onDevice}"
@@ -14,10 +14,12 @@ cmake -S . -B build-device -DCMAKE_BUILD_TYPE=Release -DMPS_WITH_VTK=OFF -DMPS_W
 cmake --build build-device -j 16 > "$out/build.log" 2>&1 || { grep -E "error" -A5 "$out/build.log" | head -60; exit 1; }
 build-device/solvers/mpsSolver/mpsSolver -listDevices
 build-device/tests/deviceBandwidth NVIDIA
-(cd build-device && ctest -LE "validation|benchmark" -j 8 > "$out/ctest.log" 2>&1); tail -4 "$out/ctest.log"; grep -E "Failed|\*\*\*" "$out/ctest.log" | head
+[ -n "${QUICK:-}" ] || (cd build-device && ctest -LE "validation|benchmark" -j 8 > "$out/ctest.log" 2>&1); tail -4 "$out/ctest.log"; grep -E "Failed|\*\*\*" "$out/ctest.log" | head
 build-device/tests/opencl_tests 2>&1 | grep -E "largest difference|FAILED"
 solver=build-device/solvers/mpsSolver/mpsSolver
-for run in "NVIDIA single" "NVIDIA double" "Portable single"; do
+runs=("NVIDIA single" "NVIDIA double")
+[ -n "${QUICK:-}" ] || runs+=("Portable single")
+for run in "${runs[@]}"; do
     set -- $run
     echo "== damBreak3D on $1, $2, to t = $end"
     tests/benchmarks/particleStep.sh $solver tutorials/damBreak3D "/tmp/damBreak3D-$1-$2" -platform "$1" -precision "$2" -endTime "$end"
@@ -25,7 +27,7 @@ for run in "NVIDIA single" "NVIDIA double" "Portable single"; do
     cp "/tmp/damBreak3D-$1-$2/log.mpsSolver" "$out/damBreak3D-$1-$2.log"
 done
 echo "== damBreak3D on the cpu reference (serial), 3 steps"
-tests/benchmarks/particleStep.sh $solver tutorials/damBreak3D /tmp/damBreak3D-cpu -backend cpu -endTime 0.00036
+[ -n "${QUICK:-}" ] || tests/benchmarks/particleStep.sh $solver tutorials/damBreak3D /tmp/damBreak3D-cpu -backend cpu -endTime 0.00036
 grep -m1 "PPE matrix" /tmp/damBreak3D-NVIDIA-single/log.mpsSolver
 echo "== damBreak2D on NVIDIA, double (the tutorial as shipped)"
 tests/benchmarks/particleStep.sh $solver tutorials/damBreak2D /tmp/damBreak2D-gpu -platform NVIDIA

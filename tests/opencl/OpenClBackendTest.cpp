@@ -195,15 +195,18 @@ TEST(OpenClBackend, SolversAgreeWithTheReference) {
     double norm = 0;
     for (double v : want) norm += v * v;
     norm = std::sqrt(norm);
+    // Lanes per matrix row: the device's choice, and the GPU layouts (1 row in 8 or 32 work-items).
+    for (std::size_t lanes : {0, 8, 32})
     for (const char* precision : {"double", "single"})
         for (const char* solver : {"BiCGSTAB", "CG"}) {
+            SCOPED_TRACE(std::to_string(lanes) + " lanes per row");
             PressureSolverSettings settings;
             settings.solver = solver;
             // single: the matrix is stored in float, the solver's vectors in double.
             settings.tolerance = 1e-10;
             settings.maxIter = 5000;
             std::vector<double> p(sys.rows(), 0.0);
-            const PressureSolveReport r = openClSolve(device(precision), settings, sys, p);
+            const PressureSolveReport r = openClSolve(device(precision), settings, sys, p, lanes);
             EXPECT_TRUE(r.converged) << precision << " " << solver << " residual " << r.finalResidual;
             EXPECT_NEAR(r.initialResidual, 1.0, 1e-6);
             if (std::string(precision) == "double")
