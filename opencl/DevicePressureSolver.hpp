@@ -22,8 +22,11 @@ struct DeviceCsr {
 template <class Real, class Acc>
 class DevicePressureSolver {
 public:
-    DevicePressureSolver(DeviceProgram& program, const PressureSolverSettings& settings, std::size_t n)
-        : program_(program), settings_(settings), n_(n), groups_(program.groupsFor(n)) {
+    // `partialPerItem`: the kernels were built with PARTIAL_PER_ITEM (linalg.cl).
+    DevicePressureSolver(DeviceProgram& program, const PressureSolverSettings& settings, std::size_t n,
+                         bool partialPerItem)
+        : program_(program), settings_(settings), n_(n),
+          groups_(partialPerItem ? program.groupsFor(n) * program.workGroup : program.groupsFor(n)) {
         for (cl::Buffer* b : {&x_, &b_, &r_, &r0_, &p_, &q_, &s_, &t_, &y_, &z_, &inverseDiagonal_})
             *b = program.buffer<Acc>(n);
         partial_ = program.buffer<Acc>(2 * groups_);

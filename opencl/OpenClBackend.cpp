@@ -41,6 +41,7 @@ std::string buildOptions(const StepConstants& k, const KernelFeatures& f, bool i
     std::ostringstream o;
     o << "-cl-std=CL1.2 -DREAL=" << (isDouble ? "double" : "float") << " -DDIM=" << k.dimensions
       << " -DWORK_GROUP=" << workGroup << " -DROW_LANES=" << rowLanes;
+    if (rowLanes == 1) o << " -DPARTIAL_PER_ITEM";  // a CPU device: see linalg.cl
     if (accDouble) o << " -DHAS_FP64";
     if (f.motion) o << " -DHAS_MOTION";
     if (m.nu > 0) o << " -DHAS_VISCOSITY";
@@ -111,7 +112,7 @@ public:
         groups_ = program_.groupsFor(count_);
         groupSpeed_ = program_.buffer<Real>(groups_);
         groupBad_ = program_.buffer<cl_int>(groups_);
-        solver_.emplace(program_, k_.model.solver, count_);
+        solver_.emplace(program_, k_.model.solver, count_, rowLanes_ == 1);
         if (count_ == 0) return;
         sortByCell();
         numberDensity();
@@ -463,7 +464,7 @@ PressureSolveReport solveOnDevice(const DeviceChoice& choice, const PressureSolv
     cl::Buffer b = program.buffer<Real>(n), x = program.buffer<Real>(n);
     program.write(b, std::vector<Real>(sys.rhs.begin(), sys.rhs.end()));
     program.write(x, std::vector<Real>(p.begin(), p.end()));
-    DevicePressureSolver<Real, Acc> solver(program, settings, n);
+    DevicePressureSolver<Real, Acc> solver(program, settings, n, lanes == 1);
     const PressureSolveReport report = solver.solve(A, b, x);
     const std::vector<Real> solution = program.read<Real>(x, n);
     p.assign(solution.begin(), solution.end());

@@ -26,7 +26,17 @@
 #define OP_BICG_OMEGA 5 /* a = t.s, b = t.t:  omega = t.s / t.t */
 #define OP_BICG_RHO 6   /* a = r0.r, b = r.r:  beta = (rho'/rho)(alpha/omega), rho = rho' */
 
-/* Writes this work-group's sums of a and b to partial[2 g], partial[2 g + 1]. */
+/* Writes this work-group's sums of a and b to partial[2 g], partial[2 g + 1];
+ * with PARTIAL_PER_ITEM (CPU devices, which run a work-group as loops split
+ * at every barrier) each work-item writes its own pair instead, and
+ * reduceScalars adds them all. */
+#ifdef PARTIAL_PER_ITEM
+inline void groupSums(acc_t a, acc_t b, __local acc_t* sa, __local acc_t* sb, __global acc_t* partial)
+{
+    partial[2 * get_global_id(0)] = a;
+    partial[2 * get_global_id(0) + 1] = b;
+}
+#else
 inline void groupSums(acc_t a, acc_t b, __local acc_t* sa, __local acc_t* sb, __global acc_t* partial)
 {
     const int lid = get_local_id(0);
@@ -45,6 +55,7 @@ inline void groupSums(acc_t a, acc_t b, __local acc_t* sa, __local acc_t* sb, __
         partial[2 * get_group_id(0) + 1] = sb[0];
     }
 }
+#endif
 
 inline acc_t rowTimes(const int i, __global const int* rowStart, __global const int* column,
                       __global const REAL* value, __global const acc_t* x)
