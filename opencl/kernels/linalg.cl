@@ -26,6 +26,22 @@
 #define OP_BICG_OMEGA 5 /* a = t.s, b = t.t:  omega = t.s / t.t */
 #define OP_BICG_RHO 6   /* a = r0.r, b = r.r:  beta = (rho'/rho)(alpha/omega), rho = rho' */
 
+/* Leaves the work-group's sums of a and b in sa[0] and sb[0]. */
+inline void treeSums(acc_t a, acc_t b, __local acc_t* sa, __local acc_t* sb)
+{
+    const int lid = get_local_id(0);
+    sa[lid] = a;
+    sb[lid] = b;
+    barrier(CLK_LOCAL_MEM_FENCE);
+    for (int stride = WORK_GROUP / 2; stride > 0; stride >>= 1) {
+        if (lid < stride) {
+            sa[lid] += sa[lid + stride];
+            sb[lid] += sb[lid + stride];
+        }
+        barrier(CLK_LOCAL_MEM_FENCE);
+    }
+}
+
 /* Writes this work-group's sums of a and b to partial[2 g], partial[2 g + 1];
  * with PARTIAL_PER_ITEM (CPU devices, which run a work-group as loops split
  * at every barrier) each work-item writes its own pair instead, and
@@ -39,18 +55,8 @@ inline void groupSums(acc_t a, acc_t b, __local acc_t* sa, __local acc_t* sb, __
 #else
 inline void groupSums(acc_t a, acc_t b, __local acc_t* sa, __local acc_t* sb, __global acc_t* partial)
 {
-    const int lid = get_local_id(0);
-    sa[lid] = a;
-    sb[lid] = b;
-    barrier(CLK_LOCAL_MEM_FENCE);
-    for (int stride = WORK_GROUP / 2; stride > 0; stride >>= 1) {
-        if (lid < stride) {
-            sa[lid] += sa[lid + stride];
-            sb[lid] += sb[lid + stride];
-        }
-        barrier(CLK_LOCAL_MEM_FENCE);
-    }
-    if (lid == 0) {
+    treeSums(a, b, sa, sb);
+    if (get_local_id(0) == 0) {
         partial[2 * get_group_id(0)] = sa[0];
         partial[2 * get_group_id(0) + 1] = sb[0];
     }
@@ -244,16 +250,7 @@ void reduceScalars(const int groups, __global const acc_t* partial, const int op
         a += partial[2 * g];
         b += partial[2 * g + 1];
     }
-    sa[lid] = a;
-    sb[lid] = b;
-    barrier(CLK_LOCAL_MEM_FENCE);
-    for (int stride = WORK_GROUP / 2; stride > 0; stride >>= 1) {
-        if (lid < stride) {
-            sa[lid] += sa[lid + stride];
-            sb[lid] += sb[lid + stride];
-        }
-        barrier(CLK_LOCAL_MEM_FENCE);
-    }
+    treeSums(a, b, sa, sb);
     if (lid != 0) return;
     a = sa[0];
     b = sb[0];
