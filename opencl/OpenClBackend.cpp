@@ -18,6 +18,7 @@
 #include "DeviceProgram.hpp"
 #include "OpenCl.hpp"
 #include "OpenClDevices.hpp"
+#include "KernelOptions.hpp"
 #include "mps/SurfaceDetection.hpp"
 
 namespace mps {
@@ -27,40 +28,6 @@ namespace {
 // Per-particle arrays, in the sorted order of the last neighbour search.
 enum RealArray { X, Y, Z, U, V, W, P, N_STAR, HOME_X, HOME_Y, HOME_Z, REAL_ARRAYS };
 enum IntArray { TYPE, ID, MOTION, SURFACE, INT_ARRAYS };
-
-// Work-items per matrix row in the product: one on a CPU; on a GPU enough
-// that a row's ~30 (2D) or ~120 (3D) entries are read in coalesced runs.
-std::size_t rowLanesFor(const cl::Device& device, int dimensions) {
-    if (!(device.getInfo<CL_DEVICE_TYPE>() & CL_DEVICE_TYPE_GPU)) return 1;
-    return dimensions == 3 ? 32 : 8;
-}
-
-std::string buildOptions(const StepConstants& k, const KernelFeatures& f, bool isDouble, bool accDouble,
-                         std::size_t workGroup, std::size_t rowLanes) {
-    const MpsModel& m = k.model;
-    std::ostringstream o;
-    o << "-cl-std=CL1.2 -DREAL=" << (isDouble ? "double" : "float") << " -DDIM=" << k.dimensions
-      << " -DWORK_GROUP=" << workGroup << " -DROW_LANES=" << rowLanes;
-    if (rowLanes == 1) o << " -DPARTIAL_PER_ITEM";  // a CPU device: see linalg.cl
-    if (accDouble) o << " -DHAS_FP64";
-    if (f.motion) o << " -DHAS_MOTION";
-    if (m.nu > 0) o << " -DHAS_VISCOSITY";
-    if (m.collision) o << " -DHAS_COLLISION";
-    if (m.kernel == KernelType::Original) o << " -DKERNEL_ORIGINAL";
-    if (m.surface == SurfaceDetectionType::Asymmetry) o << " -DSURFACE_ASYMMETRY";
-    if (m.source == PressureSourceType::Mixed) o << " -DSOURCE_MIXED";
-    if (m.gradient == PressureGradientType::Symmetric) o << " -DGRADIENT_SYMMETRIC";
-    return o.str();
-}
-
-std::vector<std::string> kernelFiles(bool accDouble) {
-    std::vector<std::string> files;
-    if (accDouble) files.push_back("kernels/fp64.cl");
-    for (const char* f : {"mps_common.h", "kernels/grid.cl", "kernels/cells.cl", "kernels/scan.cl", "kernels/mps.cl",
-                          "kernels/ppe.cl", "kernels/linalg.cl", "kernels/check.cl", "kernels/gather.cl"})
-        files.push_back(f);
-    return files;
-}
 
 template <class Real, class Acc>
 class OpenClBackend : public Backend {
@@ -148,9 +115,6 @@ private:
     static constexpr bool isDouble = sizeof(Real) == sizeof(double);
     static constexpr bool isAccDouble = sizeof(Acc) == sizeof(double);
 
-    static std::size_t workGroupFor(const cl::Device& d) {
-        return std::min<std::size_t>(256, d.getInfo<CL_DEVICE_MAX_WORK_GROUP_SIZE>());
-    }
     Real real(double v) const { return static_cast<Real>(v); }
     cl_int n() const { return static_cast<cl_int>(count_); }
 
@@ -408,84 +372,7 @@ std::vector<std::vector<ParticleSample>> OpenClBackend<Real, Acc>::gather(const 
     return found;
 }
 
-// Test entry points: one device stage alone on given input.
-template <class Real, class Acc>
-std::vector<std::vector<int>> neighboursOnDevice(const DeviceChoice& choice, const StepConstants& k,
-                                                 const Particles& s, double radius) {
-    const std::size_t wg = std::min<std::size_t>(256, choice.device.getInfo<CL_DEVICE_MAX_WORK_GROUP_SIZE>());
-    DeviceProgram program(choice.device, kernelFiles(sizeof(Acc) == 8),
-                          buildOptions(k, {}, sizeof(Real) == 8, sizeof(Acc) == 8, wg, 1), wg);
-    const std::size_t n = s.size();
-    cl::Buffer xyz[3], id = program.buffer<cl_int>(n), sorted[3], sortedId = program.buffer<cl_int>(n);
-    const std::vector<double>* coords[3] = {&s.x, &s.y, &s.z};
-    for (int a = 0; a < 3; ++a) {
-        xyz[a] = program.buffer<Real>(n);
-        sorted[a] = program.buffer<Real>(n);
-        program.write(xyz[a], std::vector<Real>(coords[a]->begin(), coords[a]->end()));
-    }
-    program.write(id, std::vector<cl_int>(s.id.begin(), s.id.end()));
-    DeviceCellList<Real> cells(program, n, k.domainMin, k.domainMax, k.model.largestRadius(), k.dimensions);
-    cells.sort(xyz[0], xyz[1], xyz[2], id);
-    for (int a = 0; a < 3; ++a) program.run("gatherReal", n, static_cast<cl_int>(n), cells.order, xyz[a], sorted[a]);
-    program.run("gatherInt", n, static_cast<cl_int>(n), cells.order, id, sortedId);
-    for (cl_int capacity = 64;; capacity *= 2) {
-        cl::Buffer found = program.buffer<cl_int>(n), ids = program.buffer<cl_int>(n * capacity);
-        program.run("listNeighbours", n, static_cast<cl_int>(n), sorted[0], sorted[1], sorted[2], sortedId,
-                    cells.grid, static_cast<Real>(radius), capacity, found, ids);
-        const std::vector<cl_int> counts = program.read<cl_int>(found, n);
-        if (*std::max_element(counts.begin(), counts.end()) > capacity) continue;
-        const std::vector<cl_int> all = program.read<cl_int>(ids, n * capacity);
-        std::vector<std::vector<int>> sets(n);
-        for (std::size_t i = 0; i < n; ++i) sets[i].assign(all.begin() + i * capacity, all.begin() + i * capacity + counts[i]);
-        return sets;
-    }
-}
-
-template <class Real, class Acc>
-PressureSolveReport solveOnDevice(const DeviceChoice& choice, const PressureSolverSettings& settings,
-                                  const PressureSystem& sys, std::vector<double>& p, std::size_t rowLanes) {
-    const std::size_t wg = std::min<std::size_t>(256, choice.device.getInfo<CL_DEVICE_MAX_WORK_GROUP_SIZE>());
-    StepConstants k;
-    k.model.spacing = 1;
-    const std::size_t lanes = rowLanes ? rowLanes : rowLanesFor(choice.device, 2);
-    DeviceProgram program(choice.device, kernelFiles(sizeof(Acc) == 8),
-                          buildOptions(k, {}, sizeof(Real) == 8, sizeof(Acc) == 8, wg, lanes), wg);
-    const std::size_t n = sys.rows();
-    std::vector<cl_int> diagonalAt(n, 0);
-    for (std::size_t i = 0; i < n; ++i)
-        for (int e = sys.rowStart[i]; e < sys.rowStart[i + 1]; ++e)
-            if (sys.column[e] == static_cast<int>(i)) diagonalAt[i] = e;
-    DeviceCsr A{program.buffer<cl_int>(n + 1), program.buffer<cl_int>(sys.column.size()),
-                program.buffer<Real>(sys.value.size()), program.buffer<cl_int>(n)};
-    program.write(A.rowStart, std::vector<cl_int>(sys.rowStart.begin(), sys.rowStart.end()));
-    program.write(A.column, std::vector<cl_int>(sys.column.begin(), sys.column.end()));
-    program.write(A.value, std::vector<Real>(sys.value.begin(), sys.value.end()));
-    program.write(A.diagonalAt, diagonalAt);
-    cl::Buffer b = program.buffer<Real>(n), x = program.buffer<Real>(n);
-    program.write(b, std::vector<Real>(sys.rhs.begin(), sys.rhs.end()));
-    program.write(x, std::vector<Real>(p.begin(), p.end()));
-    DevicePressureSolver<Real, Acc> solver(program, settings, n, lanes == 1);
-    const PressureSolveReport report = solver.solve(A, b, x);
-    const std::vector<Real> solution = program.read<Real>(x, n);
-    p.assign(solution.begin(), solution.end());
-    return report;
-}
-
 }  // namespace
-
-std::vector<std::vector<int>> openClNeighbours(const BackendSettings& settings, const StepConstants& constants,
-                                               const Particles& particles, double radius) {
-    const DeviceChoice choice = chooseDevice(settings);
-    if (settings.precision == "double") return neighboursOnDevice<double, double>(choice, constants, particles, radius);
-    return neighboursOnDevice<float, double>(choice, constants, particles, radius);
-}
-
-PressureSolveReport openClSolve(const BackendSettings& settings, const PressureSolverSettings& solver,
-                                const PressureSystem& system, std::vector<double>& p, std::size_t rowLanes) {
-    const DeviceChoice choice = chooseDevice(settings);
-    if (settings.precision == "double") return solveOnDevice<double, double>(choice, solver, system, p, rowLanes);
-    return solveOnDevice<float, double>(choice, solver, system, p, rowLanes);
-}
 
 std::unique_ptr<Backend> makeOpenClBackend(const BackendSettings& settings, const StepConstants& constants,
                                            const KernelFeatures& features, std::ostream& log) {

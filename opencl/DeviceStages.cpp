@@ -1,0 +1,94 @@
+// Test entry points (OpenCl.hpp): one device stage alone, on given input.
+
+#include <algorithm>
+
+#include "DeviceCellList.hpp"
+#include "DevicePressureSolver.hpp"
+#include "DeviceProgram.hpp"
+#include "KernelOptions.hpp"
+#include "OpenCl.hpp"
+#include "OpenClDevices.hpp"
+
+namespace mps {
+
+namespace {
+
+template <class Real, class Acc>
+std::vector<std::vector<int>> neighboursOnDevice(const DeviceChoice& choice, const StepConstants& k,
+                                                 const Particles& s, double radius) {
+    const std::size_t wg = workGroupFor(choice.device);
+    DeviceProgram program(choice.device, kernelFiles(sizeof(Acc) == 8),
+                          buildOptions(k, {}, sizeof(Real) == 8, sizeof(Acc) == 8, wg, 1), wg);
+    const std::size_t n = s.size();
+    cl::Buffer xyz[3], id = program.buffer<cl_int>(n), sorted[3], sortedId = program.buffer<cl_int>(n);
+    const std::vector<double>* coords[3] = {&s.x, &s.y, &s.z};
+    for (int a = 0; a < 3; ++a) {
+        xyz[a] = program.buffer<Real>(n);
+        sorted[a] = program.buffer<Real>(n);
+        program.write(xyz[a], std::vector<Real>(coords[a]->begin(), coords[a]->end()));
+    }
+    program.write(id, std::vector<cl_int>(s.id.begin(), s.id.end()));
+    DeviceCellList<Real> cells(program, n, k.domainMin, k.domainMax, k.model.largestRadius(), k.dimensions);
+    cells.sort(xyz[0], xyz[1], xyz[2], id);
+    for (int a = 0; a < 3; ++a) program.run("gatherReal", n, static_cast<cl_int>(n), cells.order, xyz[a], sorted[a]);
+    program.run("gatherInt", n, static_cast<cl_int>(n), cells.order, id, sortedId);
+    for (cl_int capacity = 64;; capacity *= 2) {
+        cl::Buffer found = program.buffer<cl_int>(n), ids = program.buffer<cl_int>(n * capacity);
+        program.run("listNeighbours", n, static_cast<cl_int>(n), sorted[0], sorted[1], sorted[2], sortedId,
+                    cells.grid, static_cast<Real>(radius), capacity, found, ids);
+        const std::vector<cl_int> counts = program.read<cl_int>(found, n);
+        if (*std::max_element(counts.begin(), counts.end()) > capacity) continue;
+        const std::vector<cl_int> all = program.read<cl_int>(ids, n * capacity);
+        std::vector<std::vector<int>> sets(n);
+        for (std::size_t i = 0; i < n; ++i) sets[i].assign(all.begin() + i * capacity, all.begin() + i * capacity + counts[i]);
+        return sets;
+    }
+}
+
+template <class Real, class Acc>
+PressureSolveReport solveOnDevice(const DeviceChoice& choice, const PressureSolverSettings& settings,
+                                  const PressureSystem& sys, std::vector<double>& p, std::size_t rowLanes) {
+    const std::size_t wg = workGroupFor(choice.device);
+    StepConstants k;
+    k.model.spacing = 1;
+    const std::size_t lanes = rowLanes ? rowLanes : rowLanesFor(choice.device, 2);
+    DeviceProgram program(choice.device, kernelFiles(sizeof(Acc) == 8),
+                          buildOptions(k, {}, sizeof(Real) == 8, sizeof(Acc) == 8, wg, lanes), wg);
+    const std::size_t n = sys.rows();
+    std::vector<cl_int> diagonalAt(n, 0);
+    for (std::size_t i = 0; i < n; ++i)
+        for (int e = sys.rowStart[i]; e < sys.rowStart[i + 1]; ++e)
+            if (sys.column[e] == static_cast<int>(i)) diagonalAt[i] = e;
+    DeviceCsr A{program.buffer<cl_int>(n + 1), program.buffer<cl_int>(sys.column.size()),
+                program.buffer<Real>(sys.value.size()), program.buffer<cl_int>(n)};
+    program.write(A.rowStart, std::vector<cl_int>(sys.rowStart.begin(), sys.rowStart.end()));
+    program.write(A.column, std::vector<cl_int>(sys.column.begin(), sys.column.end()));
+    program.write(A.value, std::vector<Real>(sys.value.begin(), sys.value.end()));
+    program.write(A.diagonalAt, diagonalAt);
+    cl::Buffer b = program.buffer<Real>(n), x = program.buffer<Real>(n);
+    program.write(b, std::vector<Real>(sys.rhs.begin(), sys.rhs.end()));
+    program.write(x, std::vector<Real>(p.begin(), p.end()));
+    DevicePressureSolver<Real, Acc> solver(program, settings, n, lanes == 1);
+    const PressureSolveReport report = solver.solve(A, b, x);
+    const std::vector<Real> solution = program.read<Real>(x, n);
+    p.assign(solution.begin(), solution.end());
+    return report;
+}
+
+}  // namespace
+
+std::vector<std::vector<int>> openClNeighbours(const BackendSettings& settings, const StepConstants& constants,
+                                               const Particles& particles, double radius) {
+    const DeviceChoice choice = chooseDevice(settings);
+    if (settings.precision == "double") return neighboursOnDevice<double, double>(choice, constants, particles, radius);
+    return neighboursOnDevice<float, double>(choice, constants, particles, radius);
+}
+
+PressureSolveReport openClSolve(const BackendSettings& settings, const PressureSolverSettings& solver,
+                                const PressureSystem& system, std::vector<double>& p, std::size_t rowLanes) {
+    const DeviceChoice choice = chooseDevice(settings);
+    if (settings.precision == "double") return solveOnDevice<double, double>(choice, solver, system, p, rowLanes);
+    return solveOnDevice<float, double>(choice, solver, system, p, rowLanes);
+}
+
+}  // namespace mps

@@ -1,0 +1,46 @@
+#include "KernelOptions.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+namespace mps {
+
+// Work-items per matrix row in the product: one on a CPU; on a GPU enough
+// that a row's ~30 (2D) or ~120 (3D) entries are read in coalesced runs.
+std::size_t rowLanesFor(const cl::Device& device, int dimensions) {
+    if (!(device.getInfo<CL_DEVICE_TYPE>() & CL_DEVICE_TYPE_GPU)) return 1;
+    return dimensions == 3 ? 32 : 8;
+}
+
+std::string buildOptions(const StepConstants& k, const KernelFeatures& f, bool isDouble, bool accDouble,
+                         std::size_t workGroup, std::size_t rowLanes) {
+    const MpsModel& m = k.model;
+    std::ostringstream o;
+    o << "-cl-std=CL1.2 -DREAL=" << (isDouble ? "double" : "float") << " -DDIM=" << k.dimensions
+      << " -DWORK_GROUP=" << workGroup << " -DROW_LANES=" << rowLanes;
+    if (rowLanes == 1) o << " -DPARTIAL_PER_ITEM";  // a CPU device: see linalg.cl
+    if (accDouble) o << " -DHAS_FP64";
+    if (f.motion) o << " -DHAS_MOTION";
+    if (m.nu > 0) o << " -DHAS_VISCOSITY";
+    if (m.collision) o << " -DHAS_COLLISION";
+    if (m.kernel == KernelType::Original) o << " -DKERNEL_ORIGINAL";
+    if (m.surface == SurfaceDetectionType::Asymmetry) o << " -DSURFACE_ASYMMETRY";
+    if (m.source == PressureSourceType::Mixed) o << " -DSOURCE_MIXED";
+    if (m.gradient == PressureGradientType::Symmetric) o << " -DGRADIENT_SYMMETRIC";
+    return o.str();
+}
+
+std::vector<std::string> kernelFiles(bool accDouble) {
+    std::vector<std::string> files;
+    if (accDouble) files.push_back("kernels/fp64.cl");
+    for (const char* f : {"mps_common.h", "kernels/grid.cl", "kernels/cells.cl", "kernels/scan.cl", "kernels/mps.cl",
+                          "kernels/ppe.cl", "kernels/linalg.cl", "kernels/check.cl", "kernels/gather.cl"})
+        files.push_back(f);
+    return files;
+}
+
+std::size_t workGroupFor(const cl::Device& d) {
+    return std::min<std::size_t>(256, d.getInfo<CL_DEVICE_MAX_WORK_GROUP_SIZE>());
+}
+
+}  // namespace mps

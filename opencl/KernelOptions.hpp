@@ -1,0 +1,25 @@
+#pragma once
+// The program every OpenCL backend stage is built from: its source files and
+// its -D defines (structure only; numbers are kernel arguments).
+
+#include <string>
+#include <vector>
+
+#include "ClWrapper.hpp"
+#include "OpenCl.hpp"
+
+namespace mps {
+
+// Work-items per matrix row in the product (ROW_LANES of linalg.cl).
+std::size_t rowLanesFor(const cl::Device& device, int dimensions);
+
+std::string buildOptions(const StepConstants& k, const KernelFeatures& f, bool isDouble, bool accDouble,
+                         std::size_t workGroup, std::size_t rowLanes);
+
+// The sources, fp64.cl first where the sums are in double.
+std::vector<std::string> kernelFiles(bool accDouble);
+
+// The work-group size of every kernel.
+std::size_t workGroupFor(const cl::Device& device);
+
+}  // namespace mps
