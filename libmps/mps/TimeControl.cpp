@@ -42,8 +42,10 @@ double TimeControl::nextDeltaT(double maxSpeed) {
             dt = 0.5 * toWrite;
         }
     }
+    // The end within rounding of a step away is reached by that step itself, so
+    // that a run stopped there and resumed takes the same steps as one that goes on.
     const double toEnd = control_.endTime - time_;
-    if (toEnd < dt * (1 + timeTolerance)) dt = toEnd;
+    if (toEnd < dt * (1 - timeTolerance)) dt = toEnd;
     stepTaken_ = dt;
     courant_ = maxSpeed * dt / spacing_;
     return dt;
@@ -53,6 +55,8 @@ void TimeControl::advance() {
     const double before = time_;
     const double writeAt = nextWriteTime();
     time_ = landsOnWrite_ ? writeAt : time_ + stepTaken_;
+    // Times within rounding of a write time or the end are those times.
+    if (control_.writeByRunTime && std::fabs(time_ - writeAt) <= timeTolerance * stepTaken_) time_ = writeAt;
     if (std::fabs(time_ - control_.endTime) <= timeTolerance * stepTaken_) time_ = control_.endTime;
     ++step_;
     if (control_.writeByRunTime)

@@ -108,6 +108,32 @@ TEST(RunOutput, WaterAtRestOnTheFloorIsPushedUpByPressure) {
     EXPECT_GT(bottom, 100.0);  // of the order of rho g h = 490 Pa
 }
 
+// With a fixed step, a run stopped at an end time that is a whole number of
+// steps away (up to rounding) and resumed takes exactly the same steps.
+TEST(RunOutput, FixedStepRestartIsExact) {
+    auto files = test::smallCase2D();
+    const auto control = [](double end) {
+        return "startFrom latestTime;\nendTime " + std::to_string(end) +
+               ";\ndeltaT 3e-4;\nwriteControl timeStep;\nwriteInterval 7;\nbackend { type cpu; }\n";
+    };
+    files["system/controlDict"] = control(0.0069);  // 23 steps
+    auto whole = test::writeCase("restart-fixed-whole", files);
+    ASSERT_EQ(run(whole), Success);
+    files["system/controlDict"] = control(0.0021);  // 7 steps, then on to 23
+    auto split = test::writeCase("restart-fixed-split", files);
+    ASSERT_EQ(run(split), Success);
+    std::ofstream(split / "system/controlDict", std::ios::trunc) << control(0.0069);
+    ASSERT_EQ(run(split), Success);
+    RestartState a = readRestart(*latestRestart(whole)), b = readRestart(*latestRestart(split));
+    EXPECT_EQ(a.step, 23);
+    EXPECT_EQ(a.step, b.step);
+    EXPECT_EQ(a.time, b.time);
+    for (std::size_t i = 0; i < a.particles.size(); ++i) {  // bit for bit
+        ASSERT_EQ(a.particles.y[i], b.particles.y[i]);
+        ASSERT_EQ(a.particles.p[i], b.particles.p[i]);
+    }
+}
+
 TEST(RunOutput, RestartContinuesExactlyWhereTheFirstRunStopped) {
     auto whole = test::writeCase("restart-whole", adjustableCase(0.012));
     ASSERT_EQ(run(whole), Success);
