@@ -28,7 +28,11 @@ public:
                            : static_cast<cl_int>(std::floor((domainMax[a] - domainMin[a]) / cellSize)) + 1;
             cellCount_ *= static_cast<std::size_t>(cells[a]);
         }
-        if (cellCount_ >= (1u << 31) - 1) throw std::runtime_error("the simulation domain spans too many cells");
+        if (cellCount_ >= (1u << 31) - 1)
+            throw std::runtime_error("the simulation domain spans " + std::to_string(cellCount_) + " cells of " +
+                                     std::to_string(cellSize) +
+                                     " m, too many for the OpenCL cell list: give system/particleDict a smaller "
+                                     "'domain'");
         grid = {static_cast<Real>(domainMin[0]), static_cast<Real>(domainMin[1]), static_cast<Real>(domainMin[2]),
                 static_cast<Real>(cellSize), cells[0], cells[1], cells[2], program.buffer<cl_int>(cellCount_ + 1)};
         order = program.buffer<cl_int>(count);
