@@ -180,14 +180,19 @@ TEST(OpenClBackend, PressureMatrixMatchesTheReference) {
     }
 }
 
-TEST(OpenClBackend, SolversAgreeWithTheReference) {
+TEST(OpenClBackend, SolversAgreeWithTheDirectSolve) {
     CaseSetup s(tutorial("hydrostaticTank2D"));
     ReferenceBackend reference(s.k);
     reference.setState(s.particles);
     reference.advance(2e-4, {});
     const PressureSystem& sys = reference.pressureSystem();
+    // The exact solution: SuiteSparse where clMPS has it, else CG to 1e-14.
     PressureSolverSettings exact;
+#ifdef MPS_WITH_SUITESPARSE
+    exact.solver = "direct";
+#else
     exact.solver = "CG";
+#endif
     exact.tolerance = 1e-14;
     exact.maxIter = 10000;
     std::vector<double> want(sys.rows(), 0.0);
