@@ -76,11 +76,14 @@ if(MPS_WITH_OPENCL)
 endif()
 
 # Benchmarks: time per particle-step, never pass/fail (./Alltest leaves them out).
-add_test(NAME benchmark.damBreak2D.cpu
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/particleStep.sh $<TARGET_FILE:mpsSolver>
-                 ${PROJECT_SOURCE_DIR}/tutorials/damBreak2D ${CMAKE_CURRENT_BINARY_DIR}/benchmarks/damBreak2D
-                 -backend cpu)
-set_tests_properties(benchmark.damBreak2D.cpu PROPERTIES LABELS benchmark)
+foreach(backend cpu opencl)
+  add_test(NAME benchmark.damBreak2D.${backend}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/particleStep.sh $<TARGET_FILE:mpsSolver>
+                   ${PROJECT_SOURCE_DIR}/tutorials/damBreak2D ${CMAKE_CURRENT_BINARY_DIR}/benchmarks/damBreak2D-${backend}
+                   -backend ${backend})
+  # One at a time: they compare the backends on the same machine.
+  set_tests_properties(benchmark.damBreak2D.${backend} PROPERTIES LABELS benchmark RUN_SERIAL TRUE)
+endforeach()
 if(MPS_WITH_OPENCL)
   add_executable(deviceBandwidth benchmarks/deviceBandwidth.cpp)
   target_link_libraries(deviceBandwidth PRIVATE mps_opencl OpenCL::OpenCL)
