@@ -21,7 +21,7 @@ struct StepConstants {
     int dimensions = 3;
     Vector3 gravity{0, 0, -9.81};
     Vector3 domainMin{}, domainMax{};
-    MpsModel model;  // spacing 0: no pressure step (a backend that only moves particles)
+    MpsModel model;
 };
 
 // Where each prescribed motion puts its particles at the end of a step:

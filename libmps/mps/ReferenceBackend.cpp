@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "mps/Collision.hpp"
 #include "mps/ExplicitStep.hpp"
@@ -14,14 +15,14 @@
 namespace mps {
 
 ReferenceBackend::ReferenceBackend(const StepConstants& constants) : constants_(constants) {
-    if (hasModel()) solver_.emplace(constants.model.solver);
+    if (constants.model.spacing <= 0) throw std::logic_error("the cpu reference needs an MPS model");
+    solver_.emplace(constants.model.solver);
 }
 
 void ReferenceBackend::setState(const Particles& particles) {
     state_ = particles;
     state_.n.assign(state_.size(), 0.0);
     state_.surface.assign(state_.size(), 0);
-    if (!hasModel()) return;
     findNeighbours();
     updateNumberDensity();
 }
@@ -71,32 +72,32 @@ StepReport ReferenceBackend::advance(double dt, const std::vector<MotionState>& 
     Particles& s = state_;
     const MpsModel& m = constants_.model;
     StepReport report;
-    if (hasModel()) findNeighbours();
+    findNeighbours();
     {
         PhaseTimers::Scope scope(phases_, "explicit step");
         explicitStep(constants_, neighbours_, dt, s, scratch_);
         moveWalls(motions, s);
     }
-    if (hasModel()) {
-        if (m.collision) {
-            PhaseTimers::Scope scope(phases_, "collision");
-            cells_.build(s, m.largestRadius());
-            collide(constants_, cells_, dt, s, scratch_);
-        }
-        findNeighbours();
-        updateNumberDensity();
-        {
-            PhaseTimers::Scope scope(phases_, "PPE assembly");
-            pressureSource(constants_, neighbours_, s, numberDensity_, dt, source_);
-            assemblePressureEquation(constants_, neighbours_, s, s.surface, source_, system_);
-        }
-        {
-            PhaseTimers::Scope scope(phases_, "PPE solve");
-            report.pressure = solver_->solve(system_, s.p);
-            report.pressure.matrixEntries = system_.value.size();
-            if (m.clampNegativePressure)
-                for (double& p : s.p) p = std::max(p, 0.0);
-        }
+    if (m.collision) {
+        PhaseTimers::Scope scope(phases_, "collision");
+        cells_.build(s, m.largestRadius());
+        collide(constants_, cells_, dt, s, scratch_);
+    }
+    findNeighbours();
+    updateNumberDensity();
+    {
+        PhaseTimers::Scope scope(phases_, "PPE assembly");
+        pressureSource(constants_, neighbours_, s, numberDensity_, dt, source_);
+        assemblePressureEquation(constants_, neighbours_, s, s.surface, source_, system_);
+    }
+    {
+        PhaseTimers::Scope scope(phases_, "PPE solve");
+        report.pressure = solver_->solve(system_, s.p);
+        report.pressure.matrixEntries = system_.value.size();
+        if (m.clampNegativePressure)
+            for (double& p : s.p) p = std::max(p, 0.0);
+    }
+    {
         PhaseTimers::Scope scope(phases_, "correction");
         correctByPressure(constants_, neighbours_, dt, s, scratch_);
     }

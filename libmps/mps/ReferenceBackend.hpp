@@ -22,9 +22,6 @@ namespace mps {
 
 class ReferenceBackend : public Backend {
 public:
-    // Constants without a model (spacing 0) give the explicit step and wall
-    // motion only, with no viscosity or pressure: what the OpenCL backend's
-    // kernels are compared against so far.
     explicit ReferenceBackend(const StepConstants& constants);
 
     std::string description() const override { return "cpu reference, double"; }
@@ -44,7 +41,6 @@ public:
     PressureSystem lastPressureSystem() override { return system_; }
 
 private:
-    bool hasModel() const { return constants_.model.spacing > 0; }
     void findNeighbours();
     void updateNumberDensity();
     std::array<std::vector<double>*, 8> changingArrays();  // x y z u v w p n: what a step changes

@@ -26,15 +26,6 @@ const char* typeName(int type) {
     return type >= 0 && type <= 2 ? names[type] : "unknown";
 }
 
-std::vector<MotionState> motionStates(const Case& c, double t) {
-    std::vector<MotionState> states;
-    for (const auto& m : c.motions) {
-        Vector3 d = m.displacement(t), d0 = m.displacement(0);
-        states.push_back({{d[0] - d0[0], d[1] - d0[1], d[2] - d0[2]}, m.velocity(t)});
-    }
-    return states;
-}
-
 // Removes the output of an earlier run that a fresh start replaces.
 void clearEarlierOutput(const Case& c) {
     const std::regex frame(c.name + "_[0-9]+\\.vtu");
@@ -282,6 +273,15 @@ int Run::loop() {
 }
 
 }  // namespace
+
+std::vector<MotionState> motionStates(const Case& c, double t) {
+    std::vector<MotionState> states;
+    for (const auto& m : c.motions) {
+        Vector3 d = m.displacement(t), d0 = m.displacement(0);
+        states.push_back({{d[0] - d0[0], d[1] - d0[1], d[2] - d0[2]}, m.velocity(t)});
+    }
+    return states;
+}
 
 StepConstants makeStepConstants(const Case& c, const Particles& generated) {
     StepConstants constants;

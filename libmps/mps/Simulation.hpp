@@ -15,6 +15,9 @@ using BackendFactory = std::function<std::unique_ptr<Backend>(const StepConstant
 
 enum ExitStatus : int { Success = 0, InputFailure = 1, Diverged = 2 };
 
+// Where each of the case's motions has its walls at time t.
+std::vector<MotionState> motionStates(const Case& c, double t);
+
 // The constants a backend needs for the case whose generated particles are `generated`.
 StepConstants makeStepConstants(const Case& c, const Particles& generated);
 

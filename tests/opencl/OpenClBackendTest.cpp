@@ -40,14 +40,7 @@ struct CaseSetup {
         particles = generateParticles(c);
         k = makeStepConstants(c, particles);
     }
-    std::vector<MotionState> motionAt(double t) const {
-        std::vector<MotionState> states;
-        for (const auto& m : c.motions) {
-            auto d = m.displacement(t), d0 = m.displacement(0);
-            states.push_back({{d[0] - d0[0], d[1] - d0[1], d[2] - d0[2]}, m.velocity(t)});
-        }
-        return states;
-    }
+    std::vector<MotionState> motionAt(double t) const { return motionStates(c, t); }
 };
 
 std::unique_ptr<Backend> openCl(const CaseSetup& s, const std::string& precision = "double") {
