@@ -3,22 +3,20 @@
 // cpu reference rebuilds its cell list; the host uploads the wall motion
 // and reads back one small block a step (fastest speed, first bad particle,
 // the size of the pressure matrix) plus the residual once per solver
-// iteration. Whole state comes back only at write times, probes only near
-// their points.
+// iteration (without waiting for it). The whole state comes back only at
+// write times, probes only near their points.
 
 #include <algorithm>
 #include <climits>
-#include <numeric>
 #include <optional>
-#include <sstream>
 #include <stdexcept>
 
 #include "DeviceCellList.hpp"
 #include "DevicePressureSolver.hpp"
 #include "DeviceProgram.hpp"
+#include "KernelOptions.hpp"
 #include "OpenCl.hpp"
 #include "OpenClDevices.hpp"
-#include "KernelOptions.hpp"
 #include "mps/SurfaceDetection.hpp"
 
 namespace mps {
