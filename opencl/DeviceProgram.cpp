@@ -1,17 +1,53 @@
 #include "DeviceProgram.hpp"
 
 #include <chrono>
+#include <map>
+#include <mutex>
+#include <tuple>
 
 #include "OpenClDevices.hpp"
 
 namespace mps {
 
+namespace {
+
+// One context per device and one program per (device, sources, options) for
+// the whole process: a second backend on the same device (a test binary
+// makes dozens) reuses them instead of compiling again.
+struct Built {
+    cl::Context context;
+    cl::Program program;
+};
+
+Built& builtFor(const cl::Device& device, const std::vector<std::string>& sources, const std::string& options,
+                double& seconds) {
+    static std::mutex mutex;
+    static std::map<cl_device_id, cl::Context> contexts;
+    static std::map<std::tuple<cl_device_id, std::vector<std::string>, std::string>, Built> programs;
+    std::lock_guard<std::mutex> lock(mutex);
+    const auto key = std::make_tuple(device(), sources, options);
+    auto found = programs.find(key);
+    if (found != programs.end()) {
+        seconds = 0;
+        return found->second;
+    }
+    auto context = contexts.find(device());
+    if (context == contexts.end()) context = contexts.emplace(device(), cl::Context(device)).first;
+    const auto start = std::chrono::steady_clock::now();
+    cl::Program program = buildProgram(context->second, device, "clMPS step", sources, options);
+    seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return programs.emplace(key, Built{context->second, program}).first->second;
+}
+
+}  // namespace
+
 DeviceProgram::DeviceProgram(const cl::Device& d, const std::vector<std::string>& sources,
                              const std::string& options, std::size_t wg)
-    : device(d), context(d), queue(context, d), workGroup(wg) {
-    const auto start = std::chrono::steady_clock::now();
-    program = buildProgram(context, device, "clMPS step", sources, options);
-    buildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    : device(d), workGroup(wg) {
+    const Built& built = builtFor(d, sources, options, buildSeconds);
+    context = built.context;
+    program = built.program;
+    queue = cl::CommandQueue(context, device);
 }
 
 cl::Kernel& DeviceProgram::kernelNamed(const char* name) {

@@ -1,7 +1,9 @@
 #pragma once
-// One OpenCL context, queue and program for a device, with the kernels by
-// name and a launch helper: run("name", items, args...) sets the arguments in
-// order and launches ceil(items / workGroup) work-groups (inside opencl/ only).
+// An OpenCL queue and program for a device, with the kernels by name and a
+// launch helper: run("name", items, args...) sets the arguments in order and
+// launches ceil(items / workGroup) work-groups (inside opencl/ only). The
+// context and the built program are shared by every DeviceProgram of the
+// process with the same device, sources and options.
 
 #include <algorithm>
 #include <map>
@@ -61,7 +63,7 @@ public:
     cl::CommandQueue queue;
     cl::Program program;
     std::size_t workGroup;
-    double buildSeconds = 0;
+    double buildSeconds = 0;  // 0 where the program was already built in this process
 
 private:
     cl::Kernel& kernelNamed(const char* name);
