@@ -73,6 +73,7 @@ public:
         rowCount_ = program_.buffer<cl_int>(count_ + 1);
         program_.fill(rowCount_, cl_int(0), count_ + 1);
         csr_.rowStart = program_.buffer<cl_int>(count_ + 1);
+        csr_.diagonalAt = diagonalAt_;
         flag_ = program_.buffer<cl_int>(1);
         groups_ = program_.groupsFor(count_);
         groupSpeed_ = program_.buffer<Real>(groups_);
@@ -277,7 +278,6 @@ void OpenClBackend<Real, Acc>::assemblePressureEquation(double dt) {
         csr_.column = program_.buffer<cl_int>(capacity_);
         csr_.value = program_.buffer<Real>(capacity_);
     }
-    csr_.diagonalAt = diagonalAt_;
     program_.run("fillRows", count_, n(), real_[X], real_[Y], real_[Z], int_[TYPE], int_[SURFACE], cells_->grid,
                  real(m.reLaplacian), real(2.0 * k_.dimensions / (m.n0Laplacian * m.lambda)), source_,
                  csr_.rowStart, csr_.column, csr_.value, diagonalAt_, rhs_, equationRow_);

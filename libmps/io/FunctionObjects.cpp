@@ -84,8 +84,7 @@ std::vector<double> probePressures(const Case& c, const FunctionObjectSettings& 
             const double dx = s.x - l[0], dy = s.y - l[1];
             const double dz = c.particles.dimensions == 3 ? s.z - l[2] : 0.0;
             const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
-            const double w = kernelWeight(c.schemes.kernel == "original" ? KernelType::Original : KernelType::Improved,
-                                          std::max(r, 1e-9 * re), re);
+            const double w = kernelWeight(kernelTypeOf(c.schemes), std::max(r, 1e-9 * re), re);
             weighted += w * s.p;
             weights += w;
         }

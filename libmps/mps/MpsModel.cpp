@@ -9,6 +9,10 @@ namespace mps {
 
 double MpsModel::largestRadius() const { return std::max({reNumberDensity, reGradient, reLaplacian}); }
 
+KernelType kernelTypeOf(const SchemeSettings& schemes) {
+    return schemes.kernel == "original" ? KernelType::Original : KernelType::Improved;
+}
+
 MpsModel makeMpsModel(const Case& c) {
     const SchemeSettings& s = c.schemes;
     const int D = c.particles.dimensions;
@@ -16,7 +20,7 @@ MpsModel makeMpsModel(const Case& c) {
     m.spacing = c.particles.spacing;
     m.rho = c.physics.rho;
     m.nu = c.physics.nu;
-    m.kernel = s.kernel == "original" ? KernelType::Original : KernelType::Improved;
+    m.kernel = kernelTypeOf(s);
     m.reNumberDensity = s.radiusNumberDensity * m.spacing;
     m.reGradient = s.radiusGradient * m.spacing;
     m.reLaplacian = s.radiusLaplacian * m.spacing;

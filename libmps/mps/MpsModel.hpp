@@ -4,6 +4,7 @@
 // radius, lambda, |F|0) of the initial lattice. Built once at set-up.
 
 #include "Vector3.hpp"
+#include "case/MpsSchemes.hpp"
 #include "case/MpsSolution.hpp"
 
 namespace mps {
@@ -36,6 +37,9 @@ struct MpsModel {
 
     double largestRadius() const;
 };
+
+// The kernel system/mpsSchemes names.
+KernelType kernelTypeOf(const SchemeSettings& schemes);
 
 // Reads the numbers from the case and computes the lattice references.
 MpsModel makeMpsModel(const Case& c);

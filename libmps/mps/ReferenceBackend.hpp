@@ -35,9 +35,6 @@ public:
     }
     const PhaseTimers* stepPhases() const override { return &phases_; }
 
-    // The state and the last step's pressure system, for tests.
-    const Particles& state() const { return state_; }
-    const PressureSystem& pressureSystem() const { return system_; }
     PressureSystem lastPressureSystem() override { return system_; }
 
 private:

@@ -178,7 +178,7 @@ TEST(OpenClBackend, SolversAgreeWithTheDirectSolve) {
     ReferenceBackend reference(s.k);
     reference.setState(s.particles);
     reference.advance(2e-4, {});
-    const PressureSystem& sys = reference.pressureSystem();
+    const PressureSystem sys = reference.lastPressureSystem();
     // The exact solution: SuiteSparse where clMPS has it, else CG to 1e-14.
     PressureSolverSettings exact;
 #ifdef MPS_WITH_SUITESPARSE
