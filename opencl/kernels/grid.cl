@@ -28,26 +28,35 @@ inline int cellKey(const REAL x, const REAL y, const REAL z, const REAL gridX, c
 }
 
 /* for every particle j in the 3^DIM cells around (px, py, pz), in ascending
- * cell order, then index: FOR_EACH_NEIGHBOUR(px, py, pz, j) { ... } END_EACH_NEIGHBOUR */
+ * cell order, then index: FOR_EACH_NEIGHBOUR(px, py, pz, j) { ... } END_EACH_NEIGHBOUR
+ * The cells of a column (along z in 3D, y in 2D) are consecutive in the key,
+ * so each column of three is one run of particles: 3^(DIM-1) loops, not 3^DIM. */
 #if DIM == 3
-#define REACH_Z 1
+#define COLUMN_START_(ix, iy) (((ix) * ny + (iy)) * nz)
+#define FOR_EACH_COLUMN_(cx, cy, cz, first, last)                                                      \
+        for (int ix_ = max(cx - 1, 0); ix_ <= min(cx + 1, nx - 1); ++ix_)                            \
+            for (int iy_ = max(cy - 1, 0); iy_ <= min(cy + 1, ny - 1); ++iy_) {                      \
+                const int first = COLUMN_START_(ix_, iy_) + max(cz - 1, 0);                          \
+                const int last = COLUMN_START_(ix_, iy_) + min(cz + 1, nz - 1);
+#define END_EACH_COLUMN_ }
 #else
-#define REACH_Z 0
+#define FOR_EACH_COLUMN_(cx, cy, cz, first, last)                                                      \
+        for (int ix_ = max(cx - 1, 0); ix_ <= min(cx + 1, nx - 1); ++ix_) {                          \
+            const int first = ix_ * ny + max(cy - 1, 0);                                             \
+            const int last = ix_ * ny + min(cy + 1, ny - 1);
+#define END_EACH_COLUMN_ }
 #endif
 #define FOR_EACH_NEIGHBOUR(px, py, pz, j)                                                              \
     {                                                                                                  \
         const int cx_ = cellCoordinate(px, gridX, cellSize, nx);                                       \
         const int cy_ = cellCoordinate(py, gridY, cellSize, ny);                                       \
         const int cz_ = cellCoordinate(pz, gridZ, cellSize, nz);                                       \
-        for (int ix_ = max(cx_ - 1, 0); ix_ <= min(cx_ + 1, nx - 1); ++ix_)                            \
-            for (int iy_ = max(cy_ - 1, 0); iy_ <= min(cy_ + 1, ny - 1); ++iy_)                        \
-                for (int iz_ = max(cz_ - REACH_Z, 0); iz_ <= min(cz_ + REACH_Z, nz - 1); ++iz_) {      \
-                    const int c_ = (ix_ * ny + iy_) * nz + iz_;                                        \
-                    const int end_ = cellStart[c_ + 1];                                                \
-                    for (int j = cellStart[c_]; j < end_; ++j) {
+        FOR_EACH_COLUMN_(cx_, cy_, cz_, first_, last_)                                                 \
+            const int end_ = cellStart[last_ + 1];                                                     \
+            for (int j = cellStart[first_]; j < end_; ++j) {
 #define END_EACH_NEIGHBOUR \
-                    }      \
-                }          \
+            }              \
+        END_EACH_COLUMN_   \
     }
 
 #ifdef KERNEL_ORIGINAL
