@@ -243,6 +243,24 @@ void bicgUpdate(const int n, __global const acc_t* scalars, __global const acc_t
 __kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1)))
 void reduceScalars(const int groups, __global const acc_t* partial, const int operation, __global acc_t* scalars)
 {
+#ifdef PARTIAL_PER_ITEM
+    /* One work-item adds them up: on a CPU device a barrier tree costs more
+     * passes over the work-group than the sum. Four sums in turn, so that
+     * the additions do not wait on each other. */
+    if (get_local_id(0) != 0) return;
+    acc_t a4[4] = {0, 0, 0, 0}, b4[4] = {0, 0, 0, 0};
+    int g = 0;
+    for (; g + 4 <= groups; g += 4)
+        for (int k = 0; k < 4; ++k) {
+            a4[k] += partial[2 * (g + k)];
+            b4[k] += partial[2 * (g + k) + 1];
+        }
+    for (; g < groups; ++g) {
+        a4[0] += partial[2 * g];
+        b4[0] += partial[2 * g + 1];
+    }
+    acc_t a = (a4[0] + a4[1]) + (a4[2] + a4[3]), b = (b4[0] + b4[1]) + (b4[2] + b4[3]);
+#else
     __local acc_t sa[WORK_GROUP], sb[WORK_GROUP];
     const int lid = get_local_id(0);
     acc_t a = 0, b = 0;
@@ -254,6 +272,7 @@ void reduceScalars(const int groups, __global const acc_t* partial, const int op
     if (lid != 0) return;
     a = sa[0];
     b = sb[0];
+#endif
     switch (operation) {
     case OP_RESIDUAL:
         scalars[S_RR] = a;
