@@ -26,8 +26,9 @@ public:
     DevicePressureSolver(DeviceProgram& program, const PressureSolverSettings& settings, std::size_t n,
                          bool partialPerItem)
         : program_(program), settings_(settings), n_(n),
-          groups_(partialPerItem ? program.groupsFor(n) * program.workGroup : program.groupsFor(n)) {
-        for (cl::Buffer* b : {&x_, &b_, &r_, &r0_, &p_, &q_, &s_, &t_, &y_, &z_, &inverseDiagonal_})
+          groups_(partialPerItem ? program.groupsFor(n) * program.workGroup : program.groupsFor(n)),
+          fused_(partialPerItem) {
+        for (cl::Buffer* b : {&x_, &b_, &r_, &r0_, &p_, &q_, &s_, &t_, &y_[0], &y_[1], &z_, &inverseDiagonal_})
             *b = program.buffer<Acc>(n);
         partial_ = program.buffer<Acc>(2 * groups_);
         scalars_ = program.buffer<Acc>(8);
@@ -67,22 +68,45 @@ private:
             program_.run("copyVector", n_, n, r_, r0_);
             program_.fill(p_, Acc(0), n_);
             program_.fill(q_, Acc(0), n_);  // v
+            program_.run("bicgDirection", n_, n, scalars_, r_, q_, inverseDiagonal_, p_, y_[0]);  // beta = 0: p = r
         }
+        const cl_int groups = static_cast<cl_int>(groups_);
         for (int it = 1; it <= settings_.maxIter; ++it) {
+            // BiCGSTAB's y alternates between two buffers: the direction for
+            // the next iteration is made at the end of this one, and an
+            // iteration taken back needs its own y.
+            cl::Buffer& y = y_[(it - 1) % 2];
+            cl::Buffer& yNext = y_[it % 2];
             if (cg) {
                 multiply(A, p_, q_, p_);
-                reduce(OP_CG_ALPHA);
-                program_.run("cgUpdate", n_, n, scalars_, p_, q_, inverseDiagonal_, x, r_, z_, partial_);
-                reduce(OP_CG_BETA);
+                if (fused_)
+                    program_.run("cgUpdateDirection", 1, n, groups, partial_, scalars_, q_, inverseDiagonal_, x, r_,
+                                 z_, p_);
+                else {
+                    reduce(OP_CG_ALPHA);
+                    program_.run("cgUpdate", n_, n, scalars_, p_, q_, inverseDiagonal_, x, r_, z_, partial_);
+                    reduce(OP_CG_BETA);
+                    program_.run("cgDirection", n_, n, scalars_, z_, p_);
+                }
             } else {
-                program_.run("bicgDirection", n_, n, scalars_, r_, q_, inverseDiagonal_, p_, y_);
-                multiply(A, y_, q_, r0_);
-                reduce(OP_BICG_ALPHA);
-                program_.run("bicgHalfStep", n_, n, scalars_, r_, q_, inverseDiagonal_, s_, z_);
+                multiply(A, y, q_, r0_);
+                if (fused_)
+                    program_.run("bicgAlphaHalfStep", 1, n, groups, partial_, scalars_, r_, q_, inverseDiagonal_, s_,
+                                 z_);
+                else {
+                    reduce(OP_BICG_ALPHA);
+                    program_.run("bicgHalfStep", n_, n, scalars_, r_, q_, inverseDiagonal_, s_, z_);
+                }
                 multiply(A, z_, t_, s_);
-                reduce(OP_BICG_OMEGA);
-                program_.run("bicgUpdate", n_, n, scalars_, y_, z_, s_, t_, r0_, x, r_, partial_);
-                reduce(OP_BICG_RHO);
+                if (fused_)
+                    program_.run("bicgUpdateDirection", 1, n, groups, partial_, scalars_, y, z_, s_, t_, r0_, q_,
+                                 inverseDiagonal_, x, r_, p_, yNext);
+                else {
+                    reduce(OP_BICG_OMEGA);
+                    program_.run("bicgUpdate", n_, n, scalars_, y, z_, s_, t_, r0_, x, r_, partial_);
+                    reduce(OP_BICG_RHO);
+                    program_.run("bicgDirection", n_, n, scalars_, r_, q_, inverseDiagonal_, p_, yNext);
+                }
             }
             report.iterations = it;
             // The residual of this iteration comes back while the next one runs:
@@ -91,12 +115,11 @@ private:
             const int slot = it % 2;
             program_.queue.enqueueReadBuffer(scalars_, CL_FALSE, S_RR * sizeof(Acc), sizeof(Acc), &residual_[slot],
                                              nullptr, &read_[slot]);
-            if (cg) program_.run("cgDirection", n_, n, scalars_, z_, p_);
             if (it > 1) {
                 read_[1 - slot].wait();
                 if (!(static_cast<double>(residual_[1 - slot]) > stop)) {  // converged, or not finite
                     // CG's extra iteration only lowers the error; BiCGSTAB's can raise it: take it back.
-                    if (!cg) program_.run("bicgUndo", n_, n, scalars_, y_, z_, x);
+                    if (!cg) program_.run("bicgUndo", n_, n, scalars_, y, z_, x);
                     report.iterations = it - (cg ? 0 : 1);
                     break;
                 }
@@ -136,8 +159,9 @@ private:
     DeviceProgram& program_;
     PressureSolverSettings settings_;
     std::size_t n_, groups_;
+    bool fused_;  // CPU devices: each reduction shares a launch with the updates that wait for it (linalg.cl)
     double bb_ = 0;
-    cl::Buffer x_, b_, r_, r0_, p_, q_, s_, t_, y_, z_, inverseDiagonal_, partial_, scalars_;
+    cl::Buffer x_, b_, r_, r0_, p_, q_, s_, t_, y_[2], z_, inverseDiagonal_, partial_, scalars_;
     Acc residual_[2] = {0, 0};  // r.r of the last two iterations, read back without waiting
     cl::Event read_[2];
 };

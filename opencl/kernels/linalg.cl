@@ -239,40 +239,9 @@ void bicgUpdate(const int n, __global const acc_t* scalars, __global const acc_t
     groupSums(r0r, rr, sa, sb, partial);
 }
 
-/* One work-group: adds the partial sums of `groups` work-groups and updates the scalars. */
-__kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1)))
-void reduceScalars(const int groups, __global const acc_t* partial, const int operation, __global acc_t* scalars)
+/* The scalars from the two sums (a, b) of an operation. */
+inline void updateScalars(const acc_t a, const acc_t b, const int operation, __global acc_t* scalars)
 {
-#ifdef PARTIAL_PER_ITEM
-    /* One work-item adds them up: on a CPU device a barrier tree costs more
-     * passes over the work-group than the sum. Four sums in turn, so that
-     * the additions do not wait on each other. */
-    if (get_local_id(0) != 0) return;
-    acc_t a4[4] = {0, 0, 0, 0}, b4[4] = {0, 0, 0, 0};
-    int g = 0;
-    for (; g + 4 <= groups; g += 4)
-        for (int k = 0; k < 4; ++k) {
-            a4[k] += partial[2 * (g + k)];
-            b4[k] += partial[2 * (g + k) + 1];
-        }
-    for (; g < groups; ++g) {
-        a4[0] += partial[2 * g];
-        b4[0] += partial[2 * g + 1];
-    }
-    acc_t a = (a4[0] + a4[1]) + (a4[2] + a4[3]), b = (b4[0] + b4[1]) + (b4[2] + b4[3]);
-#else
-    __local acc_t sa[WORK_GROUP], sb[WORK_GROUP];
-    const int lid = get_local_id(0);
-    acc_t a = 0, b = 0;
-    for (int g = lid; g < groups; g += WORK_GROUP) {
-        a += partial[2 * g];
-        b += partial[2 * g + 1];
-    }
-    treeSums(a, b, sa, sb);
-    if (lid != 0) return;
-    a = sa[0];
-    b = sb[0];
-#endif
     switch (operation) {
     case OP_RESIDUAL:
         scalars[S_RR] = a;
@@ -309,6 +278,122 @@ void reduceScalars(const int groups, __global const acc_t* partial, const int op
         break;
     }
 }
+
+#ifdef PARTIAL_PER_ITEM
+/* CPU devices: one work-item adds the per-item partials and updates the
+ * scalars (a barrier tree would cost more passes over the work-group than
+ * the sum). Four sums in turn, so that the additions do not wait on each other. */
+inline void reduceSerially(const int groups, __global const acc_t* partial, const int operation,
+                           __global acc_t* scalars)
+{
+    acc_t a4[4] = {0, 0, 0, 0}, b4[4] = {0, 0, 0, 0};
+    int g = 0;
+    for (; g + 4 <= groups; g += 4)
+        for (int k = 0; k < 4; ++k) {
+            a4[k] += partial[2 * (g + k)];
+            b4[k] += partial[2 * (g + k) + 1];
+        }
+    for (; g < groups; ++g) {
+        a4[0] += partial[2 * g];
+        b4[0] += partial[2 * g + 1];
+    }
+    updateScalars((a4[0] + a4[1]) + (a4[2] + a4[3]), (b4[0] + b4[1]) + (b4[2] + b4[3]), operation, scalars);
+}
+
+/* The kernels below run on one work-item: each is a reduction and the
+ * vector updates that wait for it, in one launch, since a launch on a CPU
+ * device costs more than these loops over a few thousand rows. With them an
+ * iteration is two launches for CG, four for BiCGSTAB. The sums over rows
+ * go to four accumulators in turn, so that the additions do not wait on
+ * each other. */
+__kernel void reduceScalars(const int groups, __global const acc_t* partial, const int operation,
+                            __global acc_t* scalars)
+{
+    if (get_global_id(0) == 0) reduceSerially(groups, partial, operation, scalars);
+}
+
+/* BiCGSTAB: alpha, then s = r - alpha v, z = M^-1 s. */
+__kernel void bicgAlphaHalfStep(const int n, const int groups, __global const acc_t* partial,
+                                __global acc_t* scalars, __global const acc_t* r, __global const acc_t* v,
+                                __global const acc_t* inverseDiagonal, __global acc_t* s, __global acc_t* z)
+{
+    if (get_global_id(0) != 0) return;
+    reduceSerially(groups, partial, OP_BICG_ALPHA, scalars);
+    const acc_t alpha = scalars[S_ALPHA];
+    for (int i = 0; i < n; ++i) {
+        const acc_t si = r[i] - alpha * v[i];
+        s[i] = si;
+        z[i] = inverseDiagonal[i] * si;
+    }
+}
+
+/* BiCGSTAB: omega; x += alpha y + omega z, r = s - omega t; rho and beta from
+ * r0.r and r.r; then the next direction p = r + beta (p - omega v), y' = M^-1 p. */
+__kernel void bicgUpdateDirection(const int n, const int groups, __global const acc_t* partial,
+                                  __global acc_t* scalars, __global const acc_t* y, __global const acc_t* z,
+                                  __global const acc_t* s, __global const acc_t* t, __global const acc_t* r0,
+                                  __global const acc_t* v, __global const acc_t* inverseDiagonal,
+                                  __global acc_t* x, __global acc_t* r, __global acc_t* p, __global acc_t* yNext)
+{
+    if (get_global_id(0) != 0) return;
+    reduceSerially(groups, partial, OP_BICG_OMEGA, scalars);
+    const acc_t alpha = scalars[S_ALPHA], omega = scalars[S_OMEGA];
+    acc_t r0r[4] = {0, 0, 0, 0}, rr[4] = {0, 0, 0, 0};
+    for (int i = 0; i < n; ++i) {
+        x[i] += alpha * y[i] + omega * z[i];
+        const acc_t ri = s[i] - omega * t[i];
+        r[i] = ri;
+        r0r[i & 3] += r0[i] * ri;
+        rr[i & 3] += ri * ri;
+    }
+    updateScalars((r0r[0] + r0r[1]) + (r0r[2] + r0r[3]), (rr[0] + rr[1]) + (rr[2] + rr[3]), OP_BICG_RHO, scalars);
+    const acc_t beta = scalars[S_BETA];
+    for (int i = 0; i < n; ++i) {
+        const acc_t pi = r[i] + beta * (p[i] - omega * v[i]);
+        p[i] = pi;
+        yNext[i] = inverseDiagonal[i] * pi;
+    }
+}
+
+/* CG: alpha; x += alpha p, r -= alpha q, z = M^-1 r; beta from r.z; p = z + beta p. */
+__kernel void cgUpdateDirection(const int n, const int groups, __global const acc_t* partial,
+                                __global acc_t* scalars, __global const acc_t* q,
+                                __global const acc_t* inverseDiagonal, __global acc_t* x, __global acc_t* r,
+                                __global acc_t* z, __global acc_t* p)
+{
+    if (get_global_id(0) != 0) return;
+    reduceSerially(groups, partial, OP_CG_ALPHA, scalars);
+    const acc_t alpha = scalars[S_ALPHA];
+    acc_t rz[4] = {0, 0, 0, 0}, rr[4] = {0, 0, 0, 0};
+    for (int i = 0; i < n; ++i) {
+        x[i] += alpha * p[i];
+        const acc_t ri = r[i] - alpha * q[i];
+        r[i] = ri;
+        const acc_t zi = inverseDiagonal[i] * ri;
+        z[i] = zi;
+        rz[i & 3] += ri * zi;
+        rr[i & 3] += ri * ri;
+    }
+    updateScalars((rz[0] + rz[1]) + (rz[2] + rz[3]), (rr[0] + rr[1]) + (rr[2] + rr[3]), OP_CG_BETA, scalars);
+    const acc_t beta = scalars[S_BETA];
+    for (int i = 0; i < n; ++i) p[i] = z[i] + beta * p[i];
+}
+#else
+/* One work-group: adds the partial sums of `groups` work-groups and updates the scalars. */
+__kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1)))
+void reduceScalars(const int groups, __global const acc_t* partial, const int operation, __global acc_t* scalars)
+{
+    __local acc_t sa[WORK_GROUP], sb[WORK_GROUP];
+    const int lid = get_local_id(0);
+    acc_t a = 0, b = 0;
+    for (int g = lid; g < groups; g += WORK_GROUP) {
+        a += partial[2 * g];
+        b += partial[2 * g + 1];
+    }
+    treeSums(a, b, sa, sb);
+    if (lid == 0) updateScalars(sa[0], sb[0], operation, scalars);
+}
+#endif
 
 /* The particle array (REAL) to the solver's precision and back. */
 __kernel void toSolver(const int n, __global const REAL* from, __global acc_t* to)
