@@ -10,7 +10,8 @@ add_custom_command(
   DEPENDS ${kernel_paths} ${CMAKE_CURRENT_SOURCE_DIR}/EmbedKernels.cmake
   COMMENT "Embedding OpenCL kernel sources" VERBATIM)
 
-add_library(mps_opencl OpenClDevices.cpp DeviceProgram.cpp DeviceScan.cpp KernelOptions.cpp OpenClBackend.cpp
+add_library(mps_opencl OpenClDevices.cpp DeviceProgram.cpp DeviceScan.cpp KernelOptions.cpp KernelProfile.cpp
+  OpenClBackend.cpp
   DeviceStages.cpp ${embedded})
 target_include_directories(mps_opencl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mps_opencl PUBLIC mps PRIVATE OpenCL::OpenCL)

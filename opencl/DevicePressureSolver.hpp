@@ -22,12 +22,10 @@ struct DeviceCsr {
 template <class Real, class Acc>
 class DevicePressureSolver {
 public:
-    // `partialPerItem`: the kernels were built with PARTIAL_PER_ITEM (linalg.cl).
-    DevicePressureSolver(DeviceProgram& program, const PressureSolverSettings& settings, std::size_t n,
-                         bool partialPerItem)
+    DevicePressureSolver(DeviceProgram& program, const PressureSolverSettings& settings, std::size_t n)
         : program_(program), settings_(settings), n_(n),
-          groups_(partialPerItem ? program.groupsFor(n) * program.workGroup : program.groupsFor(n)),
-          fused_(partialPerItem) {
+          groups_(program.partialPerItem ? program.groupsFor(n) * program.workGroup : program.groupsFor(n)),
+          fused_(program.partialPerItem) {
         for (cl::Buffer* b : {&x_, &b_, &r_, &r0_, &p_, &q_, &s_, &t_, &y_[0], &y_[1], &z_, &inverseDiagonal_})
             *b = program.buffer<Acc>(n);
         partial_ = program.buffer<Acc>(2 * groups_);

@@ -1,6 +1,7 @@
 #include "DeviceProgram.hpp"
 
 #include <chrono>
+#include <iostream>
 #include <map>
 #include <mutex>
 #include <tuple>
@@ -43,11 +44,22 @@ Built& builtFor(const cl::Device& device, const std::vector<std::string>& source
 
 DeviceProgram::DeviceProgram(const cl::Device& d, const std::vector<std::string>& sources,
                              const std::string& options, std::size_t wg)
-    : device(d), workGroup(wg) {
+    : device(d), workGroup(wg), partialPerItem(options.find("-DPARTIAL_PER_ITEM") != std::string::npos) {
     const Built& built = builtFor(d, sources, options, buildSeconds);
     context = built.context;
     program = built.program;
-    queue = cl::CommandQueue(context, device);
+    if (KernelProfile::requested()) profile_ = std::make_unique<KernelProfile>();
+    queue = cl::CommandQueue(context, device, profile_ ? CL_QUEUE_PROFILING_ENABLE : 0);
+}
+
+DeviceProgram::~DeviceProgram() {
+    if (!profile_) return;
+    try {
+        profile_->collect(queue);
+        profile_->print(std::cerr);
+    } catch (const cl::Error&) {
+        // a failed device leaves no profile to print
+    }
 }
 
 cl::Kernel& DeviceProgram::kernelNamed(const char* name) {

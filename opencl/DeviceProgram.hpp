@@ -7,11 +7,13 @@
 
 #include <algorithm>
 #include <map>
+#include <memory>
 #include <ostream>
 #include <string>
 #include <vector>
 
 #include "ClWrapper.hpp"
+#include "KernelProfile.hpp"
 
 namespace mps {
 
@@ -27,13 +29,23 @@ class DeviceProgram {
 public:
     DeviceProgram(const cl::Device& device, const std::vector<std::string>& sources, const std::string& options,
                   std::size_t workGroup);
+    ~DeviceProgram();  // prints the kernel profile, where one was asked for
+    DeviceProgram(const DeviceProgram&) = delete;
+    DeviceProgram& operator=(const DeviceProgram&) = delete;
 
     template <class... Args>
     void run(const char* kernel, std::size_t items, const Args&... args) {
         cl::Kernel& k = kernelNamed(kernel);
         setArgs(k, 0, args...);
         const std::size_t groups = std::max<std::size_t>(1, (items + workGroup - 1) / workGroup);
-        queue.enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(groups * workGroup), cl::NDRange(workGroup));
+        if (!profile_) {
+            queue.enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(groups * workGroup), cl::NDRange(workGroup));
+            return;
+        }
+        cl::Event launch;
+        queue.enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(groups * workGroup), cl::NDRange(workGroup),
+                                   nullptr, &launch);
+        profile_->add(kernel, launch, queue);
     }
 
     // A device buffer of `count` elements of T (at least one, so it is never null).
@@ -63,6 +75,7 @@ public:
     cl::CommandQueue queue;
     cl::Program program;
     std::size_t workGroup;
+    bool partialPerItem;      // built with PARTIAL_PER_ITEM, the layout for CPU devices (KernelOptions.cpp)
     double buildSeconds = 0;  // 0 where the program was already built in this process
 
 private:
@@ -86,6 +99,7 @@ private:
     }
 
     std::map<std::string, cl::Kernel> kernels_;
+    std::unique_ptr<KernelProfile> profile_;  // CLMPS_PROFILE_KERNELS only
 };
 
 }  // namespace mps

@@ -3,6 +3,10 @@
 namespace mps {
 
 void DeviceScan::exclusive(DeviceProgram& program, const cl::Buffer& in, cl::Buffer& out, std::size_t n) {
+    if (program.partialPerItem) {
+        program.run("scanSerially", 1, static_cast<cl_int>(n), in, out);
+        return;
+    }
     const std::size_t blocks = program.groupsFor(n);
     std::size_t depth = 0;
     // Levels of block sums, allocated once for the largest n seen.

@@ -1,6 +1,7 @@
 #pragma once
 // Exclusive prefix sum of ints on the device: blocks of one work-group, then
-// the block sums scanned the same way (recursively) and added back.
+// the block sums scanned the same way (recursively) and added back; on CPU
+// devices one loop by one work-item (scan.cl).
 
 #include <vector>
 

@@ -68,7 +68,7 @@ PressureSolveReport solveOnDevice(const DeviceChoice& choice, const PressureSolv
     cl::Buffer b = program.buffer<Real>(n), x = program.buffer<Real>(n);
     program.write(b, std::vector<Real>(sys.rhs.begin(), sys.rhs.end()));
     program.write(x, std::vector<Real>(p.begin(), p.end()));
-    DevicePressureSolver<Real, Acc> solver(program, settings, n, lanes == 1);
+    DevicePressureSolver<Real, Acc> solver(program, settings, n);
     const PressureSolveReport report = solver.solve(A, b, x);
     const std::vector<Real> solution = program.read<Real>(x, n);
     p.assign(solution.begin(), solution.end());

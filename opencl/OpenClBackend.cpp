@@ -75,10 +75,11 @@ public:
         csr_.rowStart = program_.buffer<cl_int>(count_ + 1);
         csr_.diagonalAt = diagonalAt_;
         flag_ = program_.buffer<cl_int>(1);
-        groups_ = program_.groupsFor(count_);
+        // checkStep's results: one per work-group, or one per work-item on CPU devices (check.cl).
+        groups_ = program_.partialPerItem ? program_.groupsFor(count_) * program_.workGroup : program_.groupsFor(count_);
         groupSpeed_ = program_.buffer<Real>(groups_);
         groupBad_ = program_.buffer<cl_int>(groups_);
-        solver_.emplace(program_, k_.model.solver, count_, rowLanes_ == 1);
+        solver_.emplace(program_, k_.model.solver, count_);
         if (count_ == 0) return;
         sortByCell();
         numberDensity();
@@ -168,6 +169,8 @@ private:
     DeviceScan rowScan_;
     std::optional<DevicePressureSolver<Real, Acc>> solver_;
     cl::Buffer motionState_, groupSpeed_, groupBad_;
+    std::vector<Real> speeds_;   // checkStep's results, read back every step
+    std::vector<cl_int> bads_;
     std::vector<Real> motionHost_;
     cl::Buffer slotCount_, slotIndex_, slotData_;  // gather(): per point, how many found, which, and their x y z p
     std::size_t slotPoints_ = 0, slotCapacity_ = 1024;
@@ -252,10 +255,13 @@ StepReport OpenClBackend<Real, Acc>::advance(double dt, const std::vector<Motion
     program_.run("checkStep", count_, n(), real_[X], real_[Y], real_[Z], real_[U], real_[V], real_[W], int_[TYPE],
                  int_[ID], real(k_.domainMin[0]), real(k_.domainMin[1]), real(k_.domainMin[2]),
                  real(k_.domainMax[0]), real(k_.domainMax[1]), real(k_.domainMax[2]), groupSpeed_, groupBad_);
-    const std::vector<Real> speeds = program_.read<Real>(groupSpeed_, groups_);
-    const std::vector<cl_int> bads = program_.read<cl_int>(groupBad_, groups_);
-    report.maxFluidSpeed = *std::max_element(speeds.begin(), speeds.end());
-    const cl_int bad = *std::min_element(bads.begin(), bads.end());
+    speeds_.resize(groups_);
+    bads_.resize(groups_);
+    program_.queue.enqueueReadBuffer(groupSpeed_, CL_FALSE, 0, groups_ * sizeof(Real), speeds_.data());
+    program_.queue.enqueueReadBuffer(groupBad_, CL_FALSE, 0, groups_ * sizeof(cl_int), bads_.data());
+    program_.queue.finish();  // one wait for both
+    report.maxFluidSpeed = *std::max_element(speeds_.begin(), speeds_.end());
+    const cl_int bad = *std::min_element(bads_.begin(), bads_.end());
     report.badParticle = bad == INT_MAX ? -1 : bad;
     return report;
 }

@@ -29,6 +29,12 @@ void checkStep(const int count,
         if (!finite || !inside) bad = id[i];
         if (!finite && type[i] == MPS_FLUID) speed = INFINITY;
     }
+#ifdef PARTIAL_PER_ITEM
+    /* CPU devices: one value per work-item, the host takes the largest (a
+     * barrier tree there costs more than the host's loop). */
+    groupMaxSpeed[i] = speed;
+    groupBadId[i] = bad;
+#else
     speeds[lid] = speed;
     bads[lid] = bad;
     barrier(CLK_LOCAL_MEM_FENCE);
@@ -43,4 +49,5 @@ void checkStep(const int count,
         groupMaxSpeed[get_group_id(0)] = speeds[0];
         groupBadId[get_group_id(0)] = bads[0];
     }
+#endif
 }

@@ -1,5 +1,21 @@
 /* Exclusive prefix sum of ints, one work-group per block of WORK_GROUP
- * elements; the host scans the block sums the same way and adds them back. */
+ * elements; the host scans the block sums the same way and adds them back.
+ * CPU devices (PARTIAL_PER_ITEM) use scanSerially instead: there each
+ * barrier of the tree is another pass over the work-group, and one loop
+ * over the whole array is cheaper than the levels' launches. */
+
+#ifdef PARTIAL_PER_ITEM
+__kernel void scanSerially(const int n, __global const int* in, __global int* out)
+{
+    if (get_global_id(0) != 0) return;
+    int sum = 0;
+    for (int i = 0; i < n; ++i) {
+        const int value = in[i];
+        out[i] = sum;
+        sum += value;
+    }
+}
+#endif
 
 __kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1)))
 void scanBlocks(const int n, __global const int* in, __global int* out, __global int* blockSums)

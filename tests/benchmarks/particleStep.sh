@@ -15,7 +15,7 @@ log="$work/log.mpsSolver"
 particles=$(sed -n 's/^Particles: .*(\([0-9]*\) in all).*/\1/p' "$log")
 steps=$(grep -c '^deltaT = ' "$log")
 echo "case $(basename "$source"): $particles particles, $steps steps, $(sed -n 's/^Backend: //p' "$log")"
-echo "$(uname -n), $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//'), 1 thread"
+echo "$(uname -n), $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//'), $(nproc) cores (the cpu reference uses one)"
 awk '/Solving for p/ { sub(/.*No Iterations /, ""); sum += $1; ++n; if ($1 > most) most = $1 }
      END { if (n) printf "PPE: %.1f iterations a step on average, at most %d\n", sum / n, most }' "$log"
 # The step's own phases follow the line "of which, in the step:".

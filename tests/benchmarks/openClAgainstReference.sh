@@ -1,0 +1,48 @@
+#!/bin/bash
+# The OpenCL backend on the default device (PoCL's CPU device where there is
+# no GPU) against the serial cpu reference, in one run: the 2D column
+# collapse of tutorials/damBreak2D as shipped (4,832 particles) and the same
+# column at a third of the spacing (33,632 particles). The two backends take
+# turns, ROUNDS times each, so that a slow spell of the machine hits both.
+#   openClAgainstReference.sh SOLVER WORK_DIR [ROUNDS]
+# e.g. tests/benchmarks/openClAgainstReference.sh build/solvers/mpsSolver/mpsSolver /tmp/against 3
+set -euo pipefail
+solver="$1" work="$2" rounds="${3:-3}"
+here="$(cd "$(dirname "$0")" && pwd)"
+tutorial="$here/../../tutorials/damBreak2D"
+rm -rf "$work"
+mkdir -p "$work/cases"
+cp -r "$tutorial" "$work/cases/damBreak2D"
+cp -r "$tutorial" "$work/cases/damBreak2D-fine"
+sed -i 's/^spacing .*/spacing     0.0012166666666666667;  \/\/ a third of the tutorial'"'"'s/' \
+    "$work/cases/damBreak2D-fine/system/particleDict"
+
+# case endTime: the fine column takes about 9 steps to 0.002 s
+for run in "damBreak2D 0.05" "damBreak2D-fine 0.002"; do
+    set -- $run
+    name="$1" end="$2"
+    # A first run on the device fills PoCL's kernel cache, so that no round pays for compiling.
+    "$solver" -case "$work/cases/$name" -backend opencl -endTime 0.0001 > /dev/null
+    for round in $(seq "$rounds"); do
+        for backend in cpu opencl; do
+            "$here/particleStep.sh" "$solver" "$work/cases/$name" "$work/$name-$backend" -backend "$backend" \
+                -endTime "$end" > "$work/$name-$backend-$round.txt"
+            step=$(awk '/^step \(all phases\)/ { print $(NF - 3) }' "$work/$name-$backend-$round.txt")
+            solve=$(awk '/^  PPE solve/ { print $(NF - 3) }' "$work/$name-$backend-$round.txt")
+            echo "$name $backend $round $step $solve"
+        done
+    done
+done > "$work/rounds.txt"
+
+for name in damBreak2D damBreak2D-fine; do
+    head -1 "$work/$name-cpu-1.txt" | sed "s/^case [^:]*/case $name/"
+    head -1 "$work/$name-opencl-1.txt" | sed "s/^case [^:]*/case $name/"
+done
+sed -n 2p "$work/damBreak2D-cpu-1.txt"
+printf "%-24s %-34s %s\n" "case, backend" "step, us per particle-step" "PPE solve (each round)"
+awk '{ key = $1 " " $2; steps[key] = steps[key] " " $4; solves[key] = solves[key] " " $5 }
+     END { for (k in steps) printf "%-24s %-34s %s\n", k, steps[k], solves[k] }' "$work/rounds.txt" | sort
+# The ratio per round, reference over OpenCL (above 1: OpenCL is faster).
+awk '{ t[$1 " " $3 " " $2] = $4 }
+     END { for (k in t) { split(k, f, " "); if (f[3] == "cpu") r[f[1]] = r[f[1]] sprintf(" %.2f", t[k] / t[f[1] " " f[2] " opencl"]) }
+           for (c in r) printf "%-16s reference / OpenCL, per round:%s\n", c, r[c] }' "$work/rounds.txt" | sort
