@@ -10,6 +10,7 @@
 
 #include "DeviceProgram.hpp"
 #include "DeviceScan.hpp"
+#include "KernelOptions.hpp"
 #include "Vector3.hpp"
 
 namespace mps {
@@ -17,9 +18,11 @@ namespace mps {
 template <class Real>
 class DeviceCellList {
 public:
+    // `radius`: the largest neighbour radius; cells are radius / kCellReach wide.
     DeviceCellList(DeviceProgram& program, std::size_t count, const Vector3& domainMin, const Vector3& domainMax,
-                   double cellSize, int dimensions)
+                   double radius, int dimensions)
         : program_(program), count_(count) {
+        const double cellSize = radius / kCellReach;
         cellCount_ = 1;
         cl_int cells[3];
         for (int a = 0; a < 3; ++a) {

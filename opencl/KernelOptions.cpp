@@ -17,7 +17,8 @@ std::string buildOptions(const StepConstants& k, const KernelFeatures& f, bool i
     const MpsModel& m = k.model;
     std::ostringstream o;
     o << "-cl-std=CL1.2 -DREAL=" << (isDouble ? "double" : "float") << " -DDIM=" << k.dimensions
-      << " -DWORK_GROUP=" << workGroup << " -DROW_LANES=" << rowLanes;
+      << " -DWORK_GROUP=" << workGroup << " -DROW_LANES=" << rowLanes
+      << " -DCELL_REACH=" << kCellReach;
     if (rowLanes == 1) o << " -DPARTIAL_PER_ITEM";  // a CPU device: see linalg.cl
     if (accDouble) o << " -DHAS_FP64";
     if (f.motion) o << " -DHAS_MOTION";

@@ -10,6 +10,10 @@
 
 namespace mps {
 
+// Cells of the device's neighbour search are the largest radius over this
+// wide, and the loops look this many cells each way (CELL_REACH of grid.cl).
+constexpr int kCellReach = 2;
+
 // Work-items per matrix row in the product (ROW_LANES of linalg.cl).
 std::size_t rowLanesFor(const cl::Device& device, int dimensions);
 

@@ -27,23 +27,30 @@ inline int cellKey(const REAL x, const REAL y, const REAL z, const REAL gridX, c
            cellCoordinate(z, gridZ, cellSize, nz);
 }
 
-/* for every particle j in the 3^DIM cells around (px, py, pz), in ascending
- * cell order, then index: FOR_EACH_NEIGHBOUR(px, py, pz, j) { ... } END_EACH_NEIGHBOUR
- * The cells of a column (along z in 3D, y in 2D) are consecutive in the key,
- * so each column of three is one run of particles: 3^(DIM-1) loops, not 3^DIM. */
+/* for every particle j in the cells within CELL_REACH of the cell of
+ * (px, py, pz), in ascending cell order, then index:
+ *   FOR_EACH_NEIGHBOUR(px, py, pz, j) { ... } END_EACH_NEIGHBOUR
+ * Cells are the neighbour radius over CELL_REACH wide (KernelOptions.hpp):
+ * with a reach of 2 the cells looked at cover (5/6)^2 of the area of a
+ * reach of 1 in 2D, (5/6)^3 of the volume in 3D, so fewer particles are
+ * looked at and turned away. The cells of a column (along z in 3D, y in 2D)
+ * are consecutive in the key, so each column is one run of particles. */
+#ifndef CELL_REACH
+#define CELL_REACH 1
+#endif
 #if DIM == 3
 #define COLUMN_START_(ix, iy) (((ix) * ny + (iy)) * nz)
 #define FOR_EACH_COLUMN_(cx, cy, cz, first, last)                                                      \
-        for (int ix_ = max(cx - 1, 0); ix_ <= min(cx + 1, nx - 1); ++ix_)                            \
-            for (int iy_ = max(cy - 1, 0); iy_ <= min(cy + 1, ny - 1); ++iy_) {                      \
-                const int first = COLUMN_START_(ix_, iy_) + max(cz - 1, 0);                          \
-                const int last = COLUMN_START_(ix_, iy_) + min(cz + 1, nz - 1);
+        for (int ix_ = max(cx - CELL_REACH, 0); ix_ <= min(cx + CELL_REACH, nx - 1); ++ix_)          \
+            for (int iy_ = max(cy - CELL_REACH, 0); iy_ <= min(cy + CELL_REACH, ny - 1); ++iy_) {    \
+                const int first = COLUMN_START_(ix_, iy_) + max(cz - CELL_REACH, 0);                 \
+                const int last = COLUMN_START_(ix_, iy_) + min(cz + CELL_REACH, nz - 1);
 #define END_EACH_COLUMN_ }
 #else
 #define FOR_EACH_COLUMN_(cx, cy, cz, first, last)                                                      \
-        for (int ix_ = max(cx - 1, 0); ix_ <= min(cx + 1, nx - 1); ++ix_) {                          \
-            const int first = ix_ * ny + max(cy - 1, 0);                                             \
-            const int last = ix_ * ny + min(cy + 1, ny - 1);
+        for (int ix_ = max(cx - CELL_REACH, 0); ix_ <= min(cx + CELL_REACH, nx - 1); ++ix_) {        \
+            const int first = ix_ * ny + max(cy - CELL_REACH, 0);                                    \
+            const int last = ix_ * ny + min(cy + CELL_REACH, ny - 1);
 #define END_EACH_COLUMN_ }
 #endif
 #define FOR_EACH_NEIGHBOUR(px, py, pz, j)                                                              \
