@@ -42,7 +42,14 @@ sed -n 2p "$work/damBreak2D-cpu-1.txt"
 printf "%-24s %-34s %s\n" "case, backend" "step, us per particle-step" "PPE solve (each round)"
 awk '{ key = $1 " " $2; steps[key] = steps[key] " " $4; solves[key] = solves[key] " " $5 }
      END { for (k in steps) printf "%-24s %-34s %s\n", k, steps[k], solves[k] }' "$work/rounds.txt" | sort
-# The ratio per round, reference over OpenCL (above 1: OpenCL is faster).
-awk '{ t[$1 " " $3 " " $2] = $4 }
-     END { for (k in t) { split(k, f, " "); if (f[3] == "cpu") r[f[1]] = r[f[1]] sprintf(" %.2f", t[k] / t[f[1] " " f[2] " opencl"]) }
-           for (c in r) printf "%-16s reference / OpenCL, per round:%s\n", c, r[c] }' "$work/rounds.txt" | sort
+# The ratio per round, reference over OpenCL (above 1: OpenCL is faster), and their median.
+awk '{ t[$1 "," $3 "," $2] = $4; if ($3 > rounds) rounds = $3; if (!($1 in seen)) { seen[$1] = 1; order[++cases] = $1 } }
+     END {
+       for (c = 1; c <= cases; ++c) {
+         name = order[c]; line = ""
+         for (r = 1; r <= rounds; ++r) { q[r] = t[name "," r ",cpu"] / t[name "," r ",opencl"]; line = line sprintf(" %.2f", q[r]) }
+         for (i = 1; i <= rounds; ++i) for (j = i + 1; j <= rounds; ++j) if (q[j] < q[i]) { x = q[i]; q[i] = q[j]; q[j] = x }
+         median = rounds % 2 ? q[(rounds + 1) / 2] : (q[rounds / 2] + q[rounds / 2 + 1]) / 2
+         printf "%-16s reference / OpenCL, per round:%s; median %.2f\n", name, line, median
+       }
+     }' "$work/rounds.txt"
