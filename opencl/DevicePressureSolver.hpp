@@ -5,6 +5,9 @@
 // when to stop. Residuals are |b - A x| / |b| as on the cpu; the final one is
 // recomputed from b - A x, not taken from the recurrence. The matrix is in
 // Real; the solver's vectors are in Acc (double where the device has it).
+// On CPU devices (PARTIAL_PER_ITEM) each reduction and the updates that wait
+// for it are one launch by one work-item: two launches an iteration for CG,
+// four for BiCGSTAB, against five and eight on GPUs.
 
 #include <cmath>
 
@@ -68,44 +71,16 @@ private:
             program_.fill(q_, Acc(0), n_);  // v
             program_.run("bicgDirection", n_, n, scalars_, r_, q_, inverseDiagonal_, p_, y_[0]);  // beta = 0: p = r
         }
-        const cl_int groups = static_cast<cl_int>(groups_);
         for (int it = 1; it <= settings_.maxIter; ++it) {
             // BiCGSTAB's y alternates between two buffers: the direction for
             // the next iteration is made at the end of this one, and an
             // iteration taken back needs its own y.
             cl::Buffer& y = y_[(it - 1) % 2];
             cl::Buffer& yNext = y_[it % 2];
-            if (cg) {
-                multiply(A, p_, q_, p_);
-                if (fused_)
-                    program_.run("cgUpdateDirection", 1, n, groups, partial_, scalars_, q_, inverseDiagonal_, x, r_,
-                                 z_, p_);
-                else {
-                    reduce(OP_CG_ALPHA);
-                    program_.run("cgUpdate", n_, n, scalars_, p_, q_, inverseDiagonal_, x, r_, z_, partial_);
-                    reduce(OP_CG_BETA);
-                    program_.run("cgDirection", n_, n, scalars_, z_, p_);
-                }
-            } else {
-                multiply(A, y, q_, r0_);
-                if (fused_)
-                    program_.run("bicgAlphaHalfStep", 1, n, groups, partial_, scalars_, r_, q_, inverseDiagonal_, s_,
-                                 z_);
-                else {
-                    reduce(OP_BICG_ALPHA);
-                    program_.run("bicgHalfStep", n_, n, scalars_, r_, q_, inverseDiagonal_, s_, z_);
-                }
-                multiply(A, z_, t_, s_);
-                if (fused_)
-                    program_.run("bicgUpdateDirection", 1, n, groups, partial_, scalars_, y, z_, s_, t_, r0_, q_,
-                                 inverseDiagonal_, x, r_, p_, yNext);
-                else {
-                    reduce(OP_BICG_OMEGA);
-                    program_.run("bicgUpdate", n_, n, scalars_, y, z_, s_, t_, r0_, x, r_, partial_);
-                    reduce(OP_BICG_RHO);
-                    program_.run("bicgDirection", n_, n, scalars_, r_, q_, inverseDiagonal_, p_, yNext);
-                }
-            }
+            if (cg)
+                cgIteration(A, x);
+            else
+                bicgIteration(A, x, y, yNext);
             report.iterations = it;
             // The residual of this iteration comes back while the next one runs:
             // the device never waits for the host, at the cost of one iteration
@@ -128,6 +103,44 @@ private:
         report.finalResidual = trueResidual(A, b, x);
         report.converged = report.finalResidual <= 1.5 * target;
         return report;
+    }
+
+    // x += alpha p, r -= alpha q, z = M^-1 r, p = z + beta p, the scalars on the way.
+    void cgIteration(const DeviceCsr& A, cl::Buffer& x) {
+        const cl_int n = static_cast<cl_int>(n_);
+        multiply(A, p_, q_, p_);
+        if (fused_) {
+            program_.run("cgUpdateDirection", 1, n, static_cast<cl_int>(groups_), partial_, scalars_, q_,
+                         inverseDiagonal_, x, r_, z_, p_);
+            return;
+        }
+        reduce(OP_CG_ALPHA);
+        program_.run("cgUpdate", n_, n, scalars_, p_, q_, inverseDiagonal_, x, r_, z_, partial_);
+        reduce(OP_CG_BETA);
+        program_.run("cgDirection", n_, n, scalars_, z_, p_);
+    }
+
+    // v = A y, s = r - alpha v, z = M^-1 s, t = A z, x += alpha y + omega z,
+    // r = s - omega t, and the next direction p and yNext = M^-1 p.
+    void bicgIteration(const DeviceCsr& A, cl::Buffer& x, const cl::Buffer& y, cl::Buffer& yNext) {
+        const cl_int n = static_cast<cl_int>(n_), groups = static_cast<cl_int>(groups_);
+        multiply(A, y, q_, r0_);
+        if (fused_)
+            program_.run("bicgAlphaHalfStep", 1, n, groups, partial_, scalars_, r_, q_, inverseDiagonal_, s_, z_);
+        else {
+            reduce(OP_BICG_ALPHA);
+            program_.run("bicgHalfStep", n_, n, scalars_, r_, q_, inverseDiagonal_, s_, z_);
+        }
+        multiply(A, z_, t_, s_);
+        if (fused_) {
+            program_.run("bicgUpdateDirection", 1, n, groups, partial_, scalars_, y, z_, s_, t_, r0_, q_,
+                         inverseDiagonal_, x, r_, p_, yNext);
+            return;
+        }
+        reduce(OP_BICG_OMEGA);
+        program_.run("bicgUpdate", n_, n, scalars_, y, z_, s_, t_, r0_, x, r_, partial_);
+        reduce(OP_BICG_RHO);
+        program_.run("bicgDirection", n_, n, scalars_, r_, q_, inverseDiagonal_, p_, yNext);
     }
 
     // Slots and operations of linalg.cl.
