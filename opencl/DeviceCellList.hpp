@@ -10,7 +10,6 @@
 
 #include "DeviceProgram.hpp"
 #include "DeviceScan.hpp"
-#include "KernelOptions.hpp"
 #include "Vector3.hpp"
 
 namespace mps {
@@ -18,11 +17,12 @@ namespace mps {
 template <class Real>
 class DeviceCellList {
 public:
-    // `radius`: the largest neighbour radius; cells are radius / kCellReach wide.
+    // `radius`: the largest neighbour radius; cells are radius / reach wide,
+    // `reach` the CELL_REACH the kernels were built with (KernelOptions.hpp).
     DeviceCellList(DeviceProgram& program, std::size_t count, const Vector3& domainMin, const Vector3& domainMax,
-                   double radius, int dimensions)
+                   double radius, int reach, int dimensions)
         : program_(program), count_(count) {
-        const double cellSize = radius / kCellReach;
+        const double cellSize = radius / reach;
         cellCount_ = 1;
         cl_int cells[3];
         for (int a = 0; a < 3; ++a) {

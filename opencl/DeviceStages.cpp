@@ -15,10 +15,12 @@ namespace {
 
 template <class Real, class Acc>
 std::vector<std::vector<int>> neighboursOnDevice(const DeviceChoice& choice, const StepConstants& k,
-                                                 const Particles& s, double radius) {
+                                                 const Particles& s, double radius, int cellReach) {
     const std::size_t wg = workGroupFor(choice.device);
+    // One lane a row builds with CELL_REACH 2, several with 1 (KernelOptions.cpp).
+    const std::size_t rowLanes = cellReach == cellReachFor(1) ? 1 : 8;
     DeviceProgram program(choice.device, kernelFiles(sizeof(Acc) == 8),
-                          buildOptions(k, {}, sizeof(Real) == 8, sizeof(Acc) == 8, wg, 1), wg);
+                          buildOptions(k, {}, sizeof(Real) == 8, sizeof(Acc) == 8, wg, rowLanes), wg);
     const std::size_t n = s.size();
     cl::Buffer xyz[3], id = program.buffer<cl_int>(n), sorted[3], sortedId = program.buffer<cl_int>(n);
     const std::vector<double>* coords[3] = {&s.x, &s.y, &s.z};
@@ -28,7 +30,8 @@ std::vector<std::vector<int>> neighboursOnDevice(const DeviceChoice& choice, con
         program.write(xyz[a], std::vector<Real>(coords[a]->begin(), coords[a]->end()));
     }
     program.write(id, std::vector<cl_int>(s.id.begin(), s.id.end()));
-    DeviceCellList<Real> cells(program, n, k.domainMin, k.domainMax, k.model.largestRadius(), k.dimensions);
+    DeviceCellList<Real> cells(program, n, k.domainMin, k.domainMax, k.model.largestRadius(),
+                               cellReachFor(rowLanes), k.dimensions);
     cells.sort(xyz[0], xyz[1], xyz[2], id);
     for (int a = 0; a < 3; ++a) program.run("gatherReal", n, static_cast<cl_int>(n), cells.order, xyz[a], sorted[a]);
     program.run("gatherInt", n, static_cast<cl_int>(n), cells.order, id, sortedId);
@@ -78,10 +81,11 @@ PressureSolveReport solveOnDevice(const DeviceChoice& choice, const PressureSolv
 }  // namespace
 
 std::vector<std::vector<int>> openClNeighbours(const BackendSettings& settings, const StepConstants& constants,
-                                               const Particles& particles, double radius) {
+                                               const Particles& particles, double radius, int cellReach) {
     const DeviceChoice choice = chooseDevice(settings);
-    if (settings.precision == "double") return neighboursOnDevice<double, double>(choice, constants, particles, radius);
-    return neighboursOnDevice<float, double>(choice, constants, particles, radius);
+    if (settings.precision == "double")
+        return neighboursOnDevice<double, double>(choice, constants, particles, radius, cellReach);
+    return neighboursOnDevice<float, double>(choice, constants, particles, radius, cellReach);
 }
 
 PressureSolveReport openClSolve(const BackendSettings& settings, const PressureSolverSettings& solver,

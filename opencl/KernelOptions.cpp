@@ -12,13 +12,15 @@ std::size_t rowLanesFor(const cl::Device& device, int dimensions) {
     return dimensions == 3 ? 32 : 8;
 }
 
+int cellReachFor(std::size_t rowLanes) { return rowLanes == 1 ? 2 : 1; }
+
 std::string buildOptions(const StepConstants& k, const KernelFeatures& f, bool isDouble, bool accDouble,
                          std::size_t workGroup, std::size_t rowLanes) {
     const MpsModel& m = k.model;
     std::ostringstream o;
     o << "-cl-std=CL1.2 -DREAL=" << (isDouble ? "double" : "float") << " -DDIM=" << k.dimensions
       << " -DWORK_GROUP=" << workGroup << " -DROW_LANES=" << rowLanes
-      << " -DCELL_REACH=" << kCellReach;
+      << " -DCELL_REACH=" << cellReachFor(rowLanes);
     if (rowLanes == 1) o << " -DPARTIAL_PER_ITEM";  // a CPU device: see linalg.cl
     if (accDouble) o << " -DHAS_FP64";
     if (f.motion) o << " -DHAS_MOTION";

@@ -10,12 +10,16 @@
 
 namespace mps {
 
-// Cells of the device's neighbour search are the largest radius over this
-// wide, and the loops look this many cells each way (CELL_REACH of grid.cl).
-constexpr int kCellReach = 2;
-
-// Work-items per matrix row in the product (ROW_LANES of linalg.cl).
+// Work-items per matrix row in the product (ROW_LANES of linalg.cl); one
+// lane a row is the layout for CPU devices (PARTIAL_PER_ITEM).
 std::size_t rowLanesFor(const cl::Device& device, int dimensions);
+
+// Cells of the device's neighbour search are the largest radius over this
+// wide, and the loops look this many cells each way (CELL_REACH of grid.cl):
+// 2 for CPU devices, where looking at fewer particles pays; 1 on GPUs, where
+// 2 cost more in the scan and the sort over 8x the cells in 3D than it saved
+// (tests/benchmarks/RESULTS.md).
+int cellReachFor(std::size_t rowLanes);
 
 std::string buildOptions(const StepConstants& k, const KernelFeatures& f, bool isDouble, bool accDouble,
                          std::size_t workGroup, std::size_t rowLanes);

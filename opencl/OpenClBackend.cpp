@@ -67,7 +67,8 @@ public:
             goodInt_[a] = program_.buffer<cl_int>(count_);
             program_.write(int_[a], std::vector<cl_int>(ints[a]->begin(), ints[a]->end()));
         }
-        cells_.emplace(program_, count_, k_.domainMin, k_.domainMax, k_.model.largestRadius(), k_.dimensions);
+        cells_.emplace(program_, count_, k_.domainMin, k_.domainMax, k_.model.largestRadius(), cellReachFor(rowLanes_),
+                       k_.dimensions);
         for (cl::Buffer* b : {&du_[0], &du_[1], &du_[2], &source_, &rhs_}) *b = program_.buffer<Real>(count_);
         for (cl::Buffer* b : {&diagonalAt_, &equationRow_, &reached_}) *b = program_.buffer<cl_int>(count_);
         rowCount_ = program_.buffer<cl_int>(count_ + 1);

@@ -30,11 +30,12 @@ inline int cellKey(const REAL x, const REAL y, const REAL z, const REAL gridX, c
 /* for every particle j in the cells within CELL_REACH of the cell of
  * (px, py, pz), in ascending cell order, then index:
  *   FOR_EACH_NEIGHBOUR(px, py, pz, j) { ... } END_EACH_NEIGHBOUR
- * Cells are the neighbour radius over CELL_REACH wide (KernelOptions.hpp):
- * with a reach of 2 the cells looked at cover (5/6)^2 of the area of a
- * reach of 1 in 2D, (5/6)^3 of the volume in 3D, so fewer particles are
- * looked at and turned away. The cells of a column (along z in 3D, y in 2D)
- * are consecutive in the key, so each column is one run of particles. */
+ * Cells are the neighbour radius over CELL_REACH wide (KernelOptions.hpp:
+ * 2 on CPU devices, 1 on GPUs): with a reach of 2 the cells looked at cover
+ * (5/6)^2 of the area of a reach of 1 in 2D, (5/6)^3 of the volume in 3D,
+ * so fewer particles are looked at and turned away. The cells of a column
+ * (along z in 3D, y in 2D) are consecutive in the key, so each column is
+ * one run of particles. */
 #ifndef CELL_REACH
 #define CELL_REACH 1
 #endif

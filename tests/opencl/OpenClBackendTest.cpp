@@ -110,19 +110,21 @@ TEST(OpenClBackend, NeighbourSetsMatchBruteForce) {
         for (int i = 0; i < (dims == 3 ? 4000 : 2500); ++i)
             p.add(coordinate(random), coordinate(random), dims == 3 ? coordinate(random) : 0, ParticleType::Fluid, -1);
         const double radius = k.model.largestRadius();
-        const auto sets = openClNeighbours(device(), k, p, radius);
-        std::size_t pairs = 0;
-        for (std::size_t i = 0; i < p.size(); ++i) {
-            std::vector<int> brute;
-            for (std::size_t j = 0; j < p.size(); ++j)
-                if (j != i && std::hypot(p.x[j] - p.x[i], p.y[j] - p.y[i], p.z[j] - p.z[i]) <= radius)
-                    brute.push_back(static_cast<int>(j));
-            std::vector<int> found = sets[i];
-            std::sort(found.begin(), found.end());
-            ASSERT_EQ(found, brute) << dims << "D particle " << i;
-            pairs += brute.size();
+        for (int reach : {1, 2}) {  // the GPU and the CPU-device cell sizes
+            const auto sets = openClNeighbours(device(), k, p, radius, reach);
+            std::size_t pairs = 0;
+            for (std::size_t i = 0; i < p.size(); ++i) {
+                std::vector<int> brute;
+                for (std::size_t j = 0; j < p.size(); ++j)
+                    if (j != i && std::hypot(p.x[j] - p.x[i], p.y[j] - p.y[i], p.z[j] - p.z[i]) <= radius)
+                        brute.push_back(static_cast<int>(j));
+                std::vector<int> found = sets[i];
+                std::sort(found.begin(), found.end());
+                ASSERT_EQ(found, brute) << dims << "D particle " << i << ", reach " << reach;
+                pairs += brute.size();
+            }
+            EXPECT_GT(pairs, 5 * p.size());
         }
-        EXPECT_GT(pairs, 5 * p.size());
     }
 }
 
