@@ -5,7 +5,14 @@
  * decide when to stop. The same algorithms as Eigen's (PressureSolver.cpp).
  * The matrix is in REAL; every vector of the solver is in acc_t (double
  * where the device has it), so precision single still reaches a residual
- * of 1e-8 on the system as stored. */
+ * of 1e-8 on the system as stored.
+ *
+ * Two layouts of the same algorithms. GPUs: a work-item per row (ROW_LANES
+ * per row in the product), tree sums per work-group, a launch per vector
+ * update and per reduction. CPU devices (PARTIAL_PER_ITEM), which run a
+ * work-group as a loop over its work-items with one more pass after every
+ * barrier: no barriers, a partial sum per work-item, and each reduction in
+ * one launch by one work-item together with the updates that wait for it. */
 
 /* Slots of the scalar buffer. */
 #define S_ALPHA 0
