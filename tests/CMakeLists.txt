@@ -85,7 +85,7 @@ foreach(backend cpu opencl)
   set_tests_properties(benchmark.damBreak2D.${backend} PROPERTIES LABELS benchmark RUN_SERIAL TRUE)
 endforeach()
 if(MPS_WITH_OPENCL)
-  # The two backends in turns on the 2D column at two sizes, with the ratio per round.
+  # The two backends in turns on the 2D column at three sizes, with the ratio per round.
   add_test(NAME benchmark.openClAgainstReference
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/openClAgainstReference.sh $<TARGET_FILE:mpsSolver>
                    ${CMAKE_CURRENT_BINARY_DIR}/benchmarks/openClAgainstReference 3)

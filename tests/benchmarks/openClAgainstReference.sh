@@ -1,9 +1,11 @@
 #!/bin/bash
 # The OpenCL backend on the default device (PoCL's CPU device where there is
-# no GPU) against the serial cpu reference, in one run: the 2D column
-# collapse of tutorials/damBreak2D as shipped (4,832 particles) and the same
-# column at a third of the spacing (33,632 particles). The two backends take
-# turns, ROUNDS times each, so that a slow spell of the machine hits both.
+# no GPU) against the serial cpu reference, in one run, on the 2D column
+# collapse of tutorials/damBreak2D at three sizes: as shipped (a/40, 4,832
+# particles), at a/50 (7,032 particles, the size of the column the other
+# open-source codes were timed on) and at a/120 (33,632 particles). The two
+# backends take turns, ROUNDS times each, so that a slow spell of the
+# machine hits both.
 #   openClAgainstReference.sh SOLVER WORK_DIR [ROUNDS]
 # e.g. tests/benchmarks/openClAgainstReference.sh build/solvers/mpsSolver/mpsSolver /tmp/against 3
 set -euo pipefail
@@ -12,15 +14,17 @@ here="$(cd "$(dirname "$0")" && pwd)"
 tutorial="$here/../../tutorials/damBreak2D"
 rm -rf "$work"
 mkdir -p "$work/cases"
-cp -r "$tutorial" "$work/cases/damBreak2D"
-cp -r "$tutorial" "$work/cases/damBreak2D-fine"
-sed -i 's/^spacing .*/spacing     0.0012166666666666667;  \/\/ a third of the tutorial'"'"'s/' \
-    "$work/cases/damBreak2D-fine/system/particleDict"
-
-# case endTime: the fine column takes about 9 steps to 0.002 s
-for run in "damBreak2D 0.05" "damBreak2D-fine 0.002"; do
+# name, spacing (the column is a = 0.146 m wide), end time (about 100, 45 and 9 steps)
+runs=("damBreak2D-4.8k 0.00365 0.05" "damBreak2D-7.0k 0.00292 0.02" "damBreak2D-34k 0.0012166666666666667 0.002")
+for run in "${runs[@]}"; do
     set -- $run
-    name="$1" end="$2"
+    cp -r "$tutorial" "$work/cases/$1"
+    sed -i "s/^spacing .*/spacing     $2;/" "$work/cases/$1/system/particleDict"
+done
+
+for run in "${runs[@]}"; do
+    set -- $run
+    name="$1" end="$3"
     # A first run on the device fills PoCL's kernel cache, so that no round pays for compiling.
     "$solver" -case "$work/cases/$name" -backend opencl -endTime 0.0001 > /dev/null
     for round in $(seq "$rounds"); do
@@ -34,11 +38,12 @@ for run in "damBreak2D 0.05" "damBreak2D-fine 0.002"; do
     done
 done > "$work/rounds.txt"
 
-for name in damBreak2D damBreak2D-fine; do
-    head -1 "$work/$name-cpu-1.txt" | sed "s/^case [^:]*/case $name/"
-    head -1 "$work/$name-opencl-1.txt" | sed "s/^case [^:]*/case $name/"
+for run in "${runs[@]}"; do
+    set -- $run
+    head -1 "$work/$1-cpu-1.txt" | sed "s/^case [^:]*/case $1/"
+    head -1 "$work/$1-opencl-1.txt" | sed "s/^case [^:]*/case $1/"
 done
-sed -n 2p "$work/damBreak2D-cpu-1.txt"
+sed -n 2p "$work/damBreak2D-4.8k-cpu-1.txt"
 printf "%-24s %-34s %s\n" "case, backend" "step, us per particle-step" "PPE solve (each round)"
 awk '{ key = $1 " " $2; steps[key] = steps[key] " " $4; solves[key] = solves[key] " " $5 }
      END { for (k in steps) printf "%-24s %-34s %s\n", k, steps[k], solves[k] }' "$work/rounds.txt" | sort
