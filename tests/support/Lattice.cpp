@@ -17,6 +17,13 @@ StepConstants latticeConstants(int dimensions, double l0, const SchemeSettings& 
     return k;
 }
 
+NeighbourList neighboursOf(const Particles& p, const StepConstants& k) {
+    const CellList cells(p, k.model.largestRadius());
+    NeighbourList list;
+    list.build(cells, p, k.model.largestRadius());
+    return list;
+}
+
 Particles latticeBlock(int dimensions, int nx, int ny, int nz, double l0, ParticleType type) {
     Particles p;
     p.dimensions = dimensions;

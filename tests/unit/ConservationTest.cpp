@@ -89,9 +89,7 @@ TEST(Conservation, SymmetricPressureGradientKeepsMomentum) {
         StepConstants k = latticeConstants(dims, 0.01, s);
         Particles p = blob(dims, 0.01, 7);
         const auto before = momentum(p);
-        CellList cells(p, k.model.largestRadius());
-        NeighbourList list;
-        list.build(cells, p, k.model.largestRadius());
+        const NeighbourList list = neighboursOf(p, k);
         std::vector<double> scratch[3];
         correctByPressure(k, list, 1e-3, p, scratch);
         const auto after = momentum(p);
@@ -108,9 +106,7 @@ TEST(Conservation, ViscosityKeepsMomentum) {
     k.model.nu = 1e-2;
     Particles p = blob(3, 0.01, 9);
     const auto before = momentum(p);
-    CellList cells(p, k.model.largestRadius());
-    NeighbourList list;
-    list.build(cells, p, k.model.largestRadius());
+    const NeighbourList list = neighboursOf(p, k);
     std::vector<double> scratch[3];
     explicitStep(k, list, 1e-3, p, scratch);
     const auto after = momentum(p);

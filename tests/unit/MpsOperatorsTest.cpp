@@ -33,6 +33,10 @@ struct Block {
     Block(int d, int n, double spacing, const SchemeSettings& schemes = {})
         : dims(d), nx(n), ny(n), nz(d == 3 ? n : 1), l0(spacing), k(latticeConstants(d, spacing, schemes)),
           p(latticeBlock(d, n, n, n, spacing)) {
+        search();
+    }
+    // The neighbour list again, after the particles were moved or added.
+    void search() {
         cells.build(p, k.model.largestRadius());
         list.build(cells, p, k.model.largestRadius());
     }
@@ -144,8 +148,7 @@ TEST(SurfaceDetection, AsymmetryKeepsAnInteriorParticleWithAThinNeighbourhood) {
             if (std::abs(std::abs(dx) - 0.02) < 1e-9 && std::abs(dy) < 1e-9) b.p.x[i] += 10;  // (+-2, 0)
             if (std::abs(std::abs(dy) - 0.02) < 1e-9 && std::abs(dx) < 1e-9) b.p.x[i] += 10;  // (0, +-2)
         }
-        b.cells.build(b.p, b.k.model.largestRadius());
-        b.list.build(b.cells, b.p, b.k.model.largestRadius());
+        b.search();
         std::vector<double> n;
         numberDensityAndSurface(b.k, b.list, b.p, n, b.p.surface);
         EXPECT_LT(n[c], b.k.model.beta * b.k.model.n0NumberDensity);
@@ -157,8 +160,7 @@ TEST(SurfaceDetection, AsymmetryKeepsAnInteriorParticleWithAThinNeighbourhood) {
 TEST(SurfaceDetection, IsolatedParticleIsSurfaceAndDummiesNever) {
     Block b(2, 1, 0.01);
     b.p.add(5, 5, 0, ParticleType::Dummy, -1);
-    b.cells.build(b.p, b.k.model.largestRadius());
-    b.list.build(b.cells, b.p, b.k.model.largestRadius());
+    b.search();
     std::vector<double> n;
     numberDensityAndSurface(b.k, b.list, b.p, n, b.p.surface);
     EXPECT_EQ(n[0], 0.0);

@@ -135,9 +135,7 @@ TEST(PressureEquation, RowsCutOffFromTheSurfaceGetADoubledDiagonal) {
     Particles p = latticeBlock(2, 10, 10, 1, 0.01);
     std::vector<std::int32_t> surface(p.size(), 0);
     std::vector<double> source(p.size(), 1.0);
-    CellList cells(p, k.model.largestRadius());
-    NeighbourList list;
-    list.build(cells, p, k.model.largestRadius());
+    const NeighbourList list = neighboursOf(p, k);
     PressureSystem system;
     assemblePressureEquation(k, list, p, surface, source, system);
     EXPECT_EQ(system.unconnectedRows, p.size());
