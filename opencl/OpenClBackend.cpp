@@ -173,7 +173,8 @@ private:
     std::vector<Real> speeds_;   // checkStep's results, read back every step
     std::vector<cl_int> bads_;
     std::vector<Real> motionHost_;
-    cl::Buffer slotCount_, slotIndex_, slotData_;  // gather(): per point, how many found, which, and their x y z p
+    // gather(): the points, and per point how many were found, which, and their x y z p
+    cl::Buffer slotPoint_, slotCount_, slotIndex_, slotData_;
     std::size_t slotPoints_ = 0, slotCapacity_ = 1024;
     PhaseTimers phases_;
 };
@@ -340,19 +341,22 @@ std::vector<std::vector<ParticleSample>> OpenClBackend<Real, Acc>::gather(const 
     std::vector<Real> xyz;
     for (const auto& point : query.points)
         for (double v : point) xyz.push_back(real(v));
-    cl::Buffer pointBuffer = program_.buffer<Real>(xyz.size());
-    program_.write(pointBuffer, xyz);
+    if (slotPoints_ < points) {  // kept from call to call, made again only for more points
+        slotPoints_ = points;
+        slotPoint_ = program_.buffer<Real>(3 * points);
+        slotIndex_ = cl::Buffer();
+    }
+    program_.write(slotPoint_, xyz);
     std::vector<cl_int> counts;
     for (;;) {
-        if (slotIndex_.get() == nullptr || slotPoints_ < points) {
-            slotPoints_ = points;
-            slotCount_ = program_.buffer<cl_int>(points);
-            slotIndex_ = program_.buffer<cl_int>(points * slotCapacity_);
-            slotData_ = program_.buffer<Real>(4 * points * slotCapacity_);
+        if (slotIndex_.get() == nullptr) {
+            slotCount_ = program_.buffer<cl_int>(slotPoints_);
+            slotIndex_ = program_.buffer<cl_int>(slotPoints_ * slotCapacity_);
+            slotData_ = program_.buffer<Real>(4 * slotPoints_ * slotCapacity_);
         }
         program_.fill(slotCount_, cl_int(0), points);
         program_.run("gatherNear", count_, n(), real_[X], real_[Y], real_[Z], real_[P], int_[ID],
-                     static_cast<cl_int>(points), pointBuffer, real(query.radius * query.radius),
+                     static_cast<cl_int>(points), slotPoint_, real(query.radius * query.radius),
                      static_cast<cl_int>(query.horizontal ? 1 : 0), static_cast<cl_int>(slotCapacity_), slotCount_,
                      slotIndex_, slotData_);
         counts = program_.read<cl_int>(slotCount_, points);
