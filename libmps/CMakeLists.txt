@@ -23,18 +23,19 @@ add_library(mps
   mps/PressureSolver.cpp
   mps/PressureGradient.cpp
   mps/ParticleSampler.cpp
+  mps/Backend.cpp
   mps/ReferenceBackend.cpp
-  mps/TimeControl.cpp
-  mps/Simulation.cpp
   io/VtuWriterBuiltin.cpp
   io/VtuWriter.cpp
   io/PvdWriter.cpp
   io/RestartState.cpp
-  io/FunctionObjects.cpp
   io/AtomicFile.cpp
   io/PhaseTimers.cpp
+  run/TimeControl.cpp
+  run/FunctionObjects.cpp
+  run/Simulation.cpp
 )
-target_include_directories(mps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/opencl)
+target_include_directories(mps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mps PUBLIC Eigen3::Eigen)
 if(MPS_WITH_VTK)
   target_sources(mps PRIVATE io/VtuWriterVtk.cpp)

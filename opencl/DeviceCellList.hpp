@@ -18,7 +18,7 @@ template <class Real>
 class DeviceCellList {
 public:
     // `radius`: the largest neighbour radius; cells are radius / reach wide,
-    // `reach` the CELL_REACH the kernels were built with (KernelOptions.hpp).
+    // `reach` the CELL_REACH the programs were built with (ProgramOptions.hpp).
     DeviceCellList(DeviceProgram& program, std::size_t count, const Vector3& domainMin, const Vector3& domainMax,
                    double radius, int reach, int dimensions)
         : program_(program), count_(count) {

@@ -13,7 +13,8 @@
 
 #include "DeviceProgram.hpp"
 #include "case/MpsSolution.hpp"
-#include "mps/Backend.hpp"
+#include "mps/StepReport.hpp"
+#include "programs/SolverSlots.h"
 
 namespace mps {
 
@@ -32,7 +33,7 @@ public:
         for (cl::Buffer* b : {&x_, &b_, &r_, &r0_, &p_, &q_, &s_, &t_, &y_[0], &y_[1], &z_, &inverseDiagonal_})
             *b = program.buffer<Acc>(n);
         partial_ = program.buffer<Acc>(2 * groups_);
-        scalars_ = program.buffer<Acc>(8);
+        scalars_ = program.buffer<Acc>(S_COUNT);
     }
 
     // `xOut` holds the initial guess (zero on p = 0 rows) and receives the solution.
@@ -143,10 +144,6 @@ private:
         program_.run("bicgDirection", n_, n, scalars_, r_, q_, inverseDiagonal_, p_, yNext);
     }
 
-    // Slots and operations of linalg.cl.
-    enum { S_ALPHA = 0, S_BETA, S_OMEGA, S_RHO, S_RZ, S_RR, S_BB };
-    enum { OP_RESIDUAL = 0, OP_CG_ALPHA, OP_CG_BETA, OP_CG_START, OP_BICG_ALPHA, OP_BICG_OMEGA, OP_BICG_RHO };
-
     void reduce(int operation) {
         program_.run("reduceScalars", program_.workGroup, static_cast<cl_int>(groups_), partial_,
                      static_cast<cl_int>(operation), scalars_);
@@ -161,7 +158,7 @@ private:
     double trueResidual(const DeviceCsr& A, const cl::Buffer& b, const cl::Buffer& x) {
         program_.run("residual", n_, static_cast<cl_int>(n_), A.rowStart, A.column, A.value, x, b, r_, partial_);
         reduce(OP_RESIDUAL);
-        const std::vector<Acc> s = program_.read<Acc>(scalars_, 8);
+        const std::vector<Acc> s = program_.read<Acc>(scalars_, S_COUNT);
         bb_ = static_cast<double>(s[S_BB]);
         const double rr = static_cast<double>(s[S_RR]);
         return bb_ > 0 ? std::sqrt(rr / bb_) : std::sqrt(rr);

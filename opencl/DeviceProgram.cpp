@@ -48,7 +48,7 @@ DeviceProgram::DeviceProgram(const cl::Device& d, const std::vector<std::string>
     const Built& built = builtFor(d, sources, options, buildSeconds);
     context = built.context;
     program = built.program;
-    if (KernelProfile::requested()) profile_ = std::make_unique<KernelProfile>();
+    if (LaunchProfile::requested()) profile_ = std::make_unique<LaunchProfile>();
     queue = cl::CommandQueue(context, device, profile_ ? CL_QUEUE_PROFILING_ENABLE : 0);
 }
 
@@ -62,9 +62,9 @@ DeviceProgram::~DeviceProgram() {
     }
 }
 
-cl::Kernel& DeviceProgram::kernelNamed(const char* name) {
-    auto it = kernels_.find(name);
-    if (it == kernels_.end()) it = kernels_.emplace(name, cl::Kernel(program, name)).first;
+cl::Kernel& DeviceProgram::functionNamed(const char* name) {
+    auto it = functions_.find(name);
+    if (it == functions_.end()) it = functions_.emplace(name, cl::Kernel(program, name)).first;
     return it->second;
 }
 

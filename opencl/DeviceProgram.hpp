@@ -1,7 +1,7 @@
 #pragma once
-// An OpenCL queue and program for a device, with the kernels by name and a
-// launch helper: run("name", items, args...) sets the arguments in order and
-// launches ceil(items / workGroup) work-groups (inside opencl/ only). The
+// An OpenCL queue and program for a device, with the program's functions by
+// name and a launch helper: run("name", items, args...) sets the arguments in
+// order and launches ceil(items / workGroup) work-groups (inside opencl/ only). The
 // context and the built program are shared by every DeviceProgram of the
 // process with the same device, sources and options.
 
@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "ClWrapper.hpp"
-#include "KernelProfile.hpp"
+#include "ClBindings.hpp"
+#include "LaunchProfile.hpp"
 
 namespace mps {
 
@@ -29,13 +29,13 @@ class DeviceProgram {
 public:
     DeviceProgram(const cl::Device& device, const std::vector<std::string>& sources, const std::string& options,
                   std::size_t workGroup);
-    ~DeviceProgram();  // prints the kernel profile, where one was asked for
+    ~DeviceProgram();  // prints the launch profile, where one was asked for
     DeviceProgram(const DeviceProgram&) = delete;
     DeviceProgram& operator=(const DeviceProgram&) = delete;
 
     template <class... Args>
-    void run(const char* kernel, std::size_t items, const Args&... args) {
-        cl::Kernel& k = kernelNamed(kernel);
+    void run(const char* function, std::size_t items, const Args&... args) {
+        cl::Kernel& k = functionNamed(function);
         setArgs(k, 0, args...);
         const std::size_t groups = std::max<std::size_t>(1, (items + workGroup - 1) / workGroup);
         if (!profile_) {
@@ -45,7 +45,7 @@ public:
         cl::Event launch;
         queue.enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(groups * workGroup), cl::NDRange(workGroup),
                                    nullptr, &launch);
-        profile_->add(kernel, launch, queue);
+        profile_->add(function, launch, queue);
     }
 
     // A device buffer of `count` elements of T (at least one, so it is never null).
@@ -75,11 +75,11 @@ public:
     cl::CommandQueue queue;
     cl::Program program;
     std::size_t workGroup;
-    bool partialPerItem;      // built with PARTIAL_PER_ITEM, the layout for CPU devices (KernelOptions.cpp)
+    bool partialPerItem;      // built with PARTIAL_PER_ITEM, the layout for CPU devices (ProgramOptions.cpp)
     double buildSeconds = 0;  // 0 where the program was already built in this process
 
 private:
-    cl::Kernel& kernelNamed(const char* name);
+    cl::Kernel& functionNamed(const char* name);
     template <class T>
     static cl_uint setArg(cl::Kernel& k, cl_uint index, const T& value) {
         k.setArg(index, value);
@@ -98,8 +98,8 @@ private:
         setArgs(k, setArg(k, index, first), rest...);
     }
 
-    std::map<std::string, cl::Kernel> kernels_;
-    std::unique_ptr<KernelProfile> profile_;  // CLMPS_PROFILE_KERNELS only
+    std::map<std::string, cl::Kernel> functions_;
+    std::unique_ptr<LaunchProfile> profile_;  // LaunchProfile::requested() only
 };
 
 }  // namespace mps

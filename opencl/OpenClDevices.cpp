@@ -5,8 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "KernelSources.hpp"
-#include "OpenCl.hpp"
+#include "ProgramSources.hpp"
+#include "OpenClBackend.hpp"
 
 namespace mps {
 
@@ -107,7 +107,7 @@ DeviceChoice chooseDevice(const BackendSettings& settings) {
 cl::Program buildProgram(const cl::Context& context, const cl::Device& device, const std::string& name,
                          const std::vector<std::string>& sources, const std::string& options) {
     std::string text;
-    for (const auto& s : sources) text += kernelSource(s) + "\n";
+    for (const auto& s : sources) text += programSource(s) + "\n";
     cl::Program program(context, text);
     try {
         program.build({device}, options.c_str());

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "ClWrapper.hpp"
+#include "ClBindings.hpp"
 #include "case/ControlDict.hpp"
 
 namespace mps {

@@ -1,5 +1,10 @@
 #include "MpsSchemes.hpp"
 
+#include "case/choices/KernelChoices.hpp"
+#include "case/choices/PressureGradientChoices.hpp"
+#include "case/choices/PressureSourceChoices.hpp"
+#include "case/choices/SurfaceDetectionChoices.hpp"
+
 namespace mps {
 
 namespace {
@@ -13,12 +18,26 @@ double bounded(const Dictionary& d, const std::string& key, double fallback, dou
     return v;
 }
 
+// A family's sub-dictionary, `name { type <choice>; <parameters> }`, as its
+// table has it: returns the choice's keyword and reads every parameter of
+// the family (any choice accepts them all, so a case can switch type alone).
+template <class Value>
+std::string readFamily(const Dictionary& d, const ChoiceTable<Value>& table, SchemeSettings& s) {
+    const Dictionary& f = d.subDict(table.family);
+    std::vector<std::string> keys{"type"};
+    for (const SchemeParameter& p : table.parameters) keys.push_back(p.key);
+    f.checkKeys(keys);
+    const std::string type = f.getChoice("type", table.keywords());
+    for (const SchemeParameter& p : table.parameters) s.*p.value = bounded(f, p.key, s.*p.value, p.lo, p.hi);
+    return type;
+}
+
 }  // namespace
 
 SchemeSettings readMpsSchemes(const Dictionary& d) {
     d.checkKeys({"kernel", "radii", "pressureSource", "surfaceDetection", "pressureGradient", "negativePressure", "collision"});
     SchemeSettings s;
-    s.kernel = d.getChoiceOr("kernel", {"improved", "original"}, s.kernel);
+    s.kernel = d.getChoiceOr("kernel", kernelChoices().keywords(), s.kernel);
     if (d.found("radii")) {
         const Dictionary& r = d.subDict("radii");
         r.checkKeys({"numberDensity", "gradient", "laplacian"});
@@ -26,24 +45,9 @@ SchemeSettings readMpsSchemes(const Dictionary& d) {
         s.radiusGradient = bounded(r, "gradient", s.radiusGradient, 1.01, 10);
         s.radiusLaplacian = bounded(r, "laplacian", s.radiusLaplacian, 1.01, 10);
     }
-    if (d.found("pressureSource")) {
-        const Dictionary& p = d.subDict("pressureSource");
-        p.checkKeys({"type", "gamma"});
-        s.pressureSource = p.getChoice("type", {"density", "mixed"});
-        s.gamma = bounded(p, "gamma", s.gamma, 0, 1);
-    }
-    if (d.found("surfaceDetection")) {
-        const Dictionary& f = d.subDict("surfaceDetection");
-        f.checkKeys({"type", "beta", "alpha"});
-        s.surfaceDetection = f.getChoice("type", {"numberDensity", "asymmetry"});
-        s.beta = bounded(f, "beta", s.beta, 0, 1);
-        s.alpha = bounded(f, "alpha", s.alpha, 0, 10);
-    }
-    if (d.found("pressureGradient")) {
-        const Dictionary& g = d.subDict("pressureGradient");
-        g.checkKeys({"type"});
-        s.pressureGradient = g.getChoice("type", {"minimum", "symmetric"});
-    }
+    if (d.found("pressureSource")) s.pressureSource = readFamily(d, pressureSourceChoices(), s);
+    if (d.found("surfaceDetection")) s.surfaceDetection = readFamily(d, surfaceDetectionChoices(), s);
+    if (d.found("pressureGradient")) s.pressureGradient = readFamily(d, pressureGradientChoices(), s);
     s.clampNegativePressure = d.getChoiceOr("negativePressure", {"clamp", "keep"}, "clamp") == "clamp";
     if (d.found("collision")) {
         const Dictionary& c = d.subDict("collision");

@@ -1,6 +1,8 @@
 #pragma once
-// system/mpsSchemes: the particle-interaction models and their parameters.
-// Radii and the collision distance are in spacings (l0).
+// system/mpsSchemes: the particle-interaction models and their parameters,
+// as the case names them. The valid keywords of each model family, and
+// what each selects, are in its choice table (case/choices/). Radii and the
+// collision distance are in spacings (l0).
 
 #include <string>
 
@@ -9,16 +11,16 @@
 namespace mps {
 
 struct SchemeSettings {
-    std::string kernel = "improved";  // improved: re/(0.85 r + 0.15 re) - 1 ; original: re/r - 1
+    std::string kernel = "improved";  // KernelChoices.hpp
     double radiusNumberDensity = 2.1;
     double radiusGradient = 2.1;
     double radiusLaplacian = 3.1;
-    std::string pressureSource = "mixed";  // density | mixed
+    std::string pressureSource = "mixed";  // PressureSourceChoices.hpp
     double gamma = 0.01;
-    std::string surfaceDetection = "asymmetry";  // numberDensity | asymmetry
+    std::string surfaceDetection = "asymmetry";  // SurfaceDetectionChoices.hpp
     double beta = 0.97;
     double alpha = 0.9;
-    std::string pressureGradient = "minimum";  // minimum | symmetric
+    std::string pressureGradient = "minimum";  // PressureGradientChoices.hpp
     bool clampNegativePressure = true;         // negativePressure clamp | keep
     bool collision = true;
     double collisionDistance = 0.5;

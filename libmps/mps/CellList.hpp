@@ -1,8 +1,11 @@
 #pragma once
-// Cell-linked list, the neighbour search the OpenCL backend uses too:
-// cell key per particle -> counting sort by key (stable, so the order inside
-// a cell is the particle order) -> start of each cell's range. Neighbours of
-// a point are found in the 3^D cells around it. Rebuilding reuses storage.
+// Cell-linked list of the cpu reference: cells of the largest radius from
+// the particles' lowest corner, cell key per particle -> counting sort by
+// key (stable, so the order inside a cell is the particle order) -> start of
+// each cell's range. Neighbours of a point are found in the 3^D cells around
+// it. Rebuilding reuses storage. The OpenCL backend sorts the particles
+// themselves by the same kind of key, over a grid of its own
+// (the OpenCL backend's grid.cl).
 
 #include <algorithm>
 #include <cstdint>

@@ -1,16 +1,12 @@
 #pragma once
-// Collision model (Koshizuka's, in the form of MPS-Basic, Duan et al.): a
-// fluid particle i closer than the collision distance to any particle j and
-// approaching it loses the part (1 + e) m_j / (m_i + m_j) of its normal
-// relative velocity, e the coefficient, all particles of one mass (walls
-// have the fluid's density). Every particle sees the velocities before the
-// collisions (a Jacobi update), so momentum between fluid particles is
-// conserved exactly; the position moves by dt times the velocity change.
+// The collision stage of the reference step (formulas/Collision.h): the
+// velocity changes of every fluid particle from the velocities before any
+// collision, then applied, moving each particle by dt times its change.
 
 #include <vector>
 
-#include "mps/Backend.hpp"
 #include "mps/CellList.hpp"
+#include "mps/StepConstants.hpp"
 
 namespace mps {
 

@@ -1,17 +1,19 @@
 #include "ExplicitStep.hpp"
 
-#include "mps/KernelWeight.hpp"
+#include "formulas/Kinematics.h"
+#include "formulas/Viscosity.h"
 
 namespace mps {
 
 void explicitStep(const StepConstants& k, const NeighbourList& neighbours, double dt, Particles& s,
-                  std::vector<double> (&du)[3]) {
+                  std::vector<double> (&acceleration)[3]) {
     const MpsModel& m = k.model;
     const std::size_t n = s.size();
-    for (auto& d : du) d.assign(n, 0.0);
+    for (auto& a : acceleration) a.assign(n, 0.0);
     if (m.nu > 0) {
+        const int kernel = static_cast<int>(m.kernel);
         const double re = m.reLaplacian, re2 = re * re;
-        const double c = m.nu * 2 * k.dimensions / (m.n0Laplacian * m.lambda);
+        const double c = mps_viscosity_coefficient(m.nu, k.dimensions, m.n0Laplacian, m.lambda);
         for (std::size_t i = 0; i < n; ++i) {
             if (s.type[i] != MPS_FLUID) continue;
             double lap[3] = {0, 0, 0};
@@ -19,23 +21,17 @@ void explicitStep(const StepConstants& k, const NeighbourList& neighbours, doubl
                 const double dx = s.x[*j] - s.x[i], dy = s.y[*j] - s.y[i], dz = s.z[*j] - s.z[i];
                 const double r2 = dx * dx + dy * dy + dz * dz;
                 if (r2 >= re2) continue;
-                const double w = kernelWeight(m.kernel, std::sqrt(r2), re);
-                lap[0] += (s.u[*j] - s.u[i]) * w;
-                lap[1] += (s.v[*j] - s.v[i]) * w;
-                lap[2] += (s.w[*j] - s.w[i]) * w;
+                mps_viscosity_add(lap, kernel, re, r2, s.u[*j] - s.u[i], s.v[*j] - s.v[i], s.w[*j] - s.w[i]);
             }
-            for (int a = 0; a < 3; ++a) du[a][i] = c * lap[a];
+            for (int a = 0; a < 3; ++a) acceleration[a][i] = mps_viscous_acceleration(c, lap[a]);
         }
     }
     // Applied after the loop: every particle sees its neighbours' velocities at the start of the step.
     for (std::size_t i = 0; i < n; ++i) {
         if (s.type[i] != MPS_FLUID) continue;
-        s.u[i] += dt * (du[0][i] + k.gravity[0]);
-        s.v[i] += dt * (du[1][i] + k.gravity[1]);
-        s.w[i] += dt * (du[2][i] + k.gravity[2]);
-        s.x[i] += dt * s.u[i];
-        s.y[i] += dt * s.v[i];
-        s.z[i] += dt * s.w[i];
+        mps_predict(&s.x[i], &s.u[i], dt, acceleration[0][i], k.gravity[0]);
+        mps_predict(&s.y[i], &s.v[i], dt, acceleration[1][i], k.gravity[1]);
+        mps_predict(&s.z[i], &s.w[i], dt, acceleration[2][i], k.gravity[2]);
     }
 }
 

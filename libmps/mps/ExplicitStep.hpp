@@ -1,19 +1,19 @@
 #pragma once
-// The explicit part of the MPS step (Koshizuka & Oka 1996): for fluid
-// particles u* = u + dt (nu <lap u> + g) and r* = r + dt u*, with the
-// Laplacian model (Eq. 7) over every neighbour within the Laplacian radius
-// (walls and dummies carry the wall velocity: no slip). Viscosity is left out
-// where nu = 0.
+// The explicit part of the reference step (Koshizuka & Oka 1996): for fluid
+// particles u* = u + dt (nu <lap u> + g) and r* = r + dt u*, the viscosity by
+// formulas/Viscosity.h and the update by formulas/Kinematics.h. Viscosity is
+// left out where nu = 0.
 
 #include <vector>
 
-#include "mps/Backend.hpp"
 #include "mps/NeighbourList.hpp"
+#include "mps/StepConstants.hpp"
+#include "particles/Particles.hpp"
 
 namespace mps {
 
 // `neighbours` is built at the positions of the start of the step;
-// `scratch` holds the three velocity components' increments.
+// `scratch` holds the three components of the viscous acceleration.
 void explicitStep(const StepConstants& k, const NeighbourList& neighbours, double dt, Particles& s,
                   std::vector<double> (&scratch)[3]);
 

@@ -1,14 +1,13 @@
 #pragma once
-// The kernel W(r) the case chose; the formulas are in mps_common.h, shared
-// with the OpenCL kernels.
+// W(r) of the kernel the case chose, for host code (formulas/Weight.h).
 
-#include "mps/MpsModel.hpp"
-#include "mps_common.h"
+#include "case/choices/KernelChoices.hpp"
+#include "formulas/Weight.h"
 
 namespace mps {
 
 inline double kernelWeight(KernelType kernel, double r, double re) {
-    return kernel == KernelType::Original ? mps_weight_original(r, re) : mps_weight_improved(r, re);
+    return mps_weight(static_cast<int>(kernel), r, re);
 }
 
 }  // namespace mps

@@ -5,7 +5,7 @@
 // flat free surface (its neighbours are the lattice half-space below it and
 // its own layer).
 
-#include "mps/MpsModel.hpp"
+#include "case/choices/KernelChoices.hpp"
 
 namespace mps {
 

@@ -9,10 +9,6 @@ namespace mps {
 
 double MpsModel::largestRadius() const { return std::max({reNumberDensity, reGradient, reLaplacian}); }
 
-KernelType kernelTypeOf(const SchemeSettings& schemes) {
-    return schemes.kernel == "original" ? KernelType::Original : KernelType::Improved;
-}
-
 MpsModel makeMpsModel(const Case& c) {
     const SchemeSettings& s = c.schemes;
     const int D = c.particles.dimensions;
@@ -20,7 +16,7 @@ MpsModel makeMpsModel(const Case& c) {
     m.spacing = c.particles.spacing;
     m.rho = c.physics.rho;
     m.nu = c.physics.nu;
-    m.kernel = kernelTypeOf(s);
+    m.kernel = kernelChoices().of(s.kernel).value;
     m.reNumberDensity = s.radiusNumberDensity * m.spacing;
     m.reGradient = s.radiusGradient * m.spacing;
     m.reLaplacian = s.radiusLaplacian * m.spacing;
@@ -31,13 +27,12 @@ MpsModel makeMpsModel(const Case& c) {
     m.n0Gradient = latticeSums(m.kernel, D, m.spacing, m.reGradient).n0;
     m.n0Laplacian = atL.n0;
     m.lambda = atL.lambda;
-    m.source = s.pressureSource == "density" ? PressureSourceType::Density : PressureSourceType::Mixed;
+    m.source = pressureSourceChoices().of(s.pressureSource).value;
     m.gamma = s.gamma;
-    m.surface = s.surfaceDetection == "numberDensity" ? SurfaceDetectionType::NumberDensity
-                                                      : SurfaceDetectionType::Asymmetry;
+    m.surface = surfaceDetectionChoices().of(s.surfaceDetection).value;
     m.beta = s.beta;
     m.alpha = s.alpha;
-    m.gradient = s.pressureGradient == "symmetric" ? PressureGradientType::Symmetric : PressureGradientType::Minimum;
+    m.gradient = pressureGradientChoices().of(s.pressureGradient).value;
     m.clampNegativePressure = s.clampNegativePressure;
     m.collision = s.collision;
     m.collisionDistance = s.collisionDistance * m.spacing;

@@ -1,20 +1,21 @@
 #pragma once
 // The MPS model of a case in numbers: the choices of system/mpsSchemes and
 // system/mpsSolution, the radii in metres, and the reference values (n0 per
-// radius, lambda, |F|0) of the initial lattice. Built once at set-up.
+// radius, lambda, |F|0) of the initial lattice. Built once at set-up. The
+// coefficients the formulas take are made from these numbers by the
+// formulas' own functions (libmps/formulas), where each stage needs them.
 
 #include "Vector3.hpp"
 #include "case/MpsSchemes.hpp"
 #include "case/MpsSolution.hpp"
+#include "case/choices/KernelChoices.hpp"
+#include "case/choices/PressureGradientChoices.hpp"
+#include "case/choices/PressureSourceChoices.hpp"
+#include "case/choices/SurfaceDetectionChoices.hpp"
 
 namespace mps {
 
 struct Case;
-
-enum class KernelType { Improved, Original };
-enum class PressureSourceType { Density, Mixed };       // Koshizuka & Oka 1996 ; Tanaka & Masunaga 2010 / Lee et al. 2011
-enum class SurfaceDetectionType { NumberDensity, Asymmetry };  // n* < beta n0 ; Zhang & Wan 2011
-enum class PressureGradientType { Minimum, Symmetric };  // Koshizuka's p_min ; p_i + p_j
 
 struct MpsModel {
     double spacing = 0;  // l0, m
@@ -37,9 +38,6 @@ struct MpsModel {
 
     double largestRadius() const;
 };
-
-// The kernel system/mpsSchemes names.
-KernelType kernelTypeOf(const SchemeSettings& schemes);
 
 // Reads the numbers from the case and computes the lattice references.
 MpsModel makeMpsModel(const Case& c);

@@ -2,7 +2,8 @@
 
 #include <algorithm>
 
-#include "mps/KernelWeight.hpp"
+#include "formulas/Laplacian.h"
+#include "formulas/PressureEquation.h"
 
 namespace mps {
 
@@ -18,8 +19,6 @@ std::size_t doubleUnconnectedDiagonals(PressureSystem& sys) {
     front.clear();
     for (std::size_t i = 0; i < n; ++i)
         if (!sys.inEquation[i]) reached[i] = 1;
-    // A row is connected if it touches a surface particle: those rows have a
-    // diagonal larger than the sum of their off-diagonals.
     for (std::size_t i = 0; i < n; ++i) {
         if (!sys.inEquation[i]) continue;
         double diagonal = 0, offDiagonal = 0;
@@ -28,7 +27,7 @@ std::size_t doubleUnconnectedDiagonals(PressureSystem& sys) {
                 diagonal = sys.value[e];
             else
                 offDiagonal -= sys.value[e];
-        if (diagonal - offDiagonal > 1e-9 * diagonal) {
+        if (mps_row_touches_surface(diagonal, offDiagonal)) {
             reached[i] = 1;
             front.push_back(static_cast<int>(i));
         }
@@ -48,7 +47,7 @@ std::size_t doubleUnconnectedDiagonals(PressureSystem& sys) {
         if (reached[i]) continue;
         ++doubled;
         for (int e = sys.rowStart[i]; e < sys.rowStart[i + 1]; ++e)
-            if (sys.column[e] == static_cast<int>(i)) sys.value[e] *= 2;
+            if (sys.column[e] == static_cast<int>(i)) sys.value[e] *= MPS_UNCONNECTED_DIAGONAL_FACTOR;
     }
     return doubled;
 }
@@ -59,8 +58,9 @@ void assemblePressureEquation(const StepConstants& k, const NeighbourList& neigh
                               const std::vector<std::int32_t>& surface, const std::vector<double>& source,
                               PressureSystem& sys) {
     const MpsModel& m = k.model;
+    const int kernel = static_cast<int>(m.kernel);
     const double re = m.reLaplacian, re2 = re * re;
-    const double c = 2.0 * k.dimensions / (m.n0Laplacian * m.lambda);
+    const double c = mps_laplacian_coefficient(k.dimensions, m.n0Laplacian, m.lambda);
     const std::size_t n = s.size();
     sys.rowStart.resize(n + 1);
     sys.column.clear();  // capacity kept between steps
@@ -70,27 +70,24 @@ void assemblePressureEquation(const StepConstants& k, const NeighbourList& neigh
     sys.rowStart[0] = 0;
     std::vector<std::pair<int, double>>& row = sys.rowScratch;
     for (std::size_t i = 0; i < n; ++i) {
-        const bool inEquation = s.type[i] != MPS_DUMMY && !surface[i];
+        const bool inEquation = mps_in_equation(s.type[i], surface[i]);
         sys.inEquation[i] = inEquation ? 1 : 0;
         row.clear();
         double diagonal = 1;
         sys.rhs[i] = 0;
         if (inEquation) {
             diagonal = 0;
+            sys.rhs[i] = -source[i];
             for (const std::uint32_t* j = neighbours.begin(i); j != neighbours.end(i); ++j) {
-                if (s.type[*j] == MPS_DUMMY) continue;
+                if (!mps_has_pressure(s.type[*j])) continue;
                 const double dx = s.x[*j] - s.x[i], dy = s.y[*j] - s.y[i], dz = s.z[*j] - s.z[i];
                 const double r2 = dx * dx + dy * dy + dz * dz;
                 if (r2 >= re2) continue;
-                const double a = c * kernelWeight(m.kernel, std::sqrt(r2), re);
+                const double a = mps_laplacian_entry(kernel, re, c, r2);
                 diagonal += a;
                 if (!surface[*j]) row.emplace_back(static_cast<int>(*j), -a);
             }
-            sys.rhs[i] = -source[i];
-            if (diagonal <= 0) {  // no fluid or wall neighbour at all: nothing to balance, p = 0
-                diagonal = 1;
-                sys.rhs[i] = 0;
-            }
+            mps_close_row(&diagonal, &sys.rhs[i]);
         }
         row.emplace_back(static_cast<int>(i), diagonal);
         std::sort(row.begin(), row.end());

@@ -1,58 +1,62 @@
 #include "PressureGradient.hpp"
 
-#include <algorithm>
-
-#include "mps/KernelWeight.hpp"
+#include "formulas/Kinematics.h"
+#include "formulas/ParticleTypes.h"
+#include "formulas/PressureGradient.h"
 
 namespace mps {
 
+namespace {
+
+// sum_j (p_j - p_ref) r_ij / r_ij^2 W(r_ij) over the fluid and wall neighbours within the gradient radius.
+void gradientSum(const MpsModel& m, const NeighbourList& neighbours, const Particles& s, std::size_t i,
+                 double sum[3]) {
+    const int kernel = static_cast<int>(m.kernel), scheme = static_cast<int>(m.gradient);
+    const double re = m.reGradient, re2 = re * re;
+    double reference = mps_gradient_reference(scheme, s.p[i]);
+    if (mps_gradient_uses_minimum(scheme))
+        for (const std::uint32_t* j = neighbours.begin(i); j != neighbours.end(i); ++j) {
+            if (!mps_has_pressure(s.type[*j])) continue;
+            const double dx = s.x[*j] - s.x[i], dy = s.y[*j] - s.y[i], dz = s.z[*j] - s.z[i];
+            if (dx * dx + dy * dy + dz * dz < re2) mps_lower_reference(&reference, s.p[*j]);
+        }
+    sum[0] = sum[1] = sum[2] = 0;
+    for (const std::uint32_t* j = neighbours.begin(i); j != neighbours.end(i); ++j) {
+        if (!mps_has_pressure(s.type[*j])) continue;
+        const double dx = s.x[*j] - s.x[i], dy = s.y[*j] - s.y[i], dz = s.z[*j] - s.z[i];
+        const double r2 = dx * dx + dy * dy + dz * dz;
+        if (r2 >= re2) continue;
+        mps_gradient_add(sum, kernel, re, r2, dx, dy, dz, s.p[*j], reference);
+    }
+}
+
+}  // namespace
+
 void pressureGradient(const StepConstants& k, const NeighbourList& neighbours, const Particles& s, std::size_t i,
                       double gradient[3]) {
-    const MpsModel& m = k.model;
-    const double re = m.reGradient, re2 = re * re;
-    double reference = s.p[i];  // p_min (minimum) or -p_i (symmetric)
-    if (m.gradient == PressureGradientType::Minimum) {
-        for (const std::uint32_t* j = neighbours.begin(i); j != neighbours.end(i); ++j) {
-            if (s.type[*j] == MPS_DUMMY) continue;
-            const double dx = s.x[*j] - s.x[i], dy = s.y[*j] - s.y[i], dz = s.z[*j] - s.z[i];
-            if (dx * dx + dy * dy + dz * dz < re2) reference = std::min(reference, s.p[*j]);
-        }
-    } else {
-        reference = -s.p[i];
-    }
-    double sum[3] = {0, 0, 0};
-    for (const std::uint32_t* j = neighbours.begin(i); j != neighbours.end(i); ++j) {
-        if (s.type[*j] == MPS_DUMMY) continue;
-        const double d[3] = {s.x[*j] - s.x[i], s.y[*j] - s.y[i], s.z[*j] - s.z[i]};
-        const double r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-        if (r2 >= re2 || r2 <= 0) continue;
-        const double f = (s.p[*j] - reference) / r2 * kernelWeight(m.kernel, std::sqrt(r2), re);
-        for (int a = 0; a < 3; ++a) sum[a] += f * d[a];
-    }
-    for (int a = 0; a < 3; ++a) gradient[a] = k.dimensions / m.n0Gradient * sum[a];
+    double sum[3];
+    gradientSum(k.model, neighbours, s, i, sum);
+    const double scale = mps_gradient_scale(k.dimensions, k.model.n0Gradient);
+    for (int a = 0; a < 3; ++a) gradient[a] = mps_pressure_gradient(scale, sum[a]);
 }
 
 void correctByPressure(const StepConstants& k, const NeighbourList& neighbours, double dt, Particles& s,
-                       std::vector<double> (&grad)[3]) {
+                       std::vector<double> (&gradient)[3]) {
     const std::size_t n = s.size();
-    for (auto& g : grad) g.assign(n, 0.0);
+    for (auto& g : gradient) g.assign(n, 0.0);
     for (std::size_t i = 0; i < n; ++i) {
         if (s.type[i] != MPS_FLUID) continue;
         double g[3];
         pressureGradient(k, neighbours, s, i, g);
-        for (int a = 0; a < 3; ++a) grad[a][i] = g[a];
+        for (int a = 0; a < 3; ++a) gradient[a][i] = g[a];
     }
     // Applied after the loop: positions inside the gradient are those of the prediction.
-    const double c = -dt / k.model.rho;
+    const double rho = k.model.rho;
     for (std::size_t i = 0; i < n; ++i) {
         if (s.type[i] != MPS_FLUID) continue;
-        const double du = c * grad[0][i], dv = c * grad[1][i], dw = c * grad[2][i];
-        s.u[i] += du;
-        s.v[i] += dv;
-        s.w[i] += dw;
-        s.x[i] += dt * du;
-        s.y[i] += dt * dv;
-        s.z[i] += dt * dw;
+        mps_change_velocity(&s.x[i], &s.u[i], dt, mps_velocity_correction(dt, rho, gradient[0][i]));
+        mps_change_velocity(&s.y[i], &s.v[i], dt, mps_velocity_correction(dt, rho, gradient[1][i]));
+        mps_change_velocity(&s.z[i], &s.w[i], dt, mps_velocity_correction(dt, rho, gradient[2][i]));
     }
 }
 

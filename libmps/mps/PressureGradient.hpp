@@ -1,16 +1,12 @@
 #pragma once
-// Pressure-gradient correction of the fluid: u = u* - dt/rho <grad p>,
-// r = r* + dt (u - u*), the gradient model (Eq. 5) over fluid and wall
-// neighbours within the gradient radius (dummies carry no pressure):
-//  - minimum (Koshizuka & Oka 1996): D/n0 sum_j (p_j - p_min,i) r_ij/|r_ij|^2 W,
-//    p_min,i the lowest pressure of i and those neighbours: repulsive only;
-//  - symmetric: D/n0 sum_j (p_j + p_i) r_ij/|r_ij|^2 W, which conserves momentum
-//    between fluid particles.
+// The pressure-gradient correction of the reference step
+// (formulas/PressureGradient.h: the schemes and their terms).
 
 #include <vector>
 
-#include "mps/Backend.hpp"
 #include "mps/NeighbourList.hpp"
+#include "mps/StepConstants.hpp"
+#include "particles/Particles.hpp"
 
 namespace mps {
 

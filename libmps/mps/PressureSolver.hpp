@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "case/MpsSolution.hpp"
-#include "mps/Backend.hpp"
-#include "mps/PressureEquation.hpp"
+#include "mps/PressureSystem.hpp"
+#include "mps/StepReport.hpp"
 
 namespace mps {
 

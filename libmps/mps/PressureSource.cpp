@@ -1,35 +1,46 @@
 #include "PressureSource.hpp"
 
-#include "mps/KernelWeight.hpp"
+#include "formulas/PressureGradient.h"
+#include "formulas/PressureSource.h"
 
 namespace mps {
 
-double velocityDivergence(const StepConstants& k, const NeighbourList& neighbours, const Particles& s,
-                          std::size_t i) {
-    const MpsModel& m = k.model;
+namespace {
+
+// sum_j (u_j - u_i).(r_j - r_i) / r_ij^2 W(r_ij) over the neighbours within the gradient radius.
+double divergenceSum(const MpsModel& m, const NeighbourList& neighbours, const Particles& s, std::size_t i) {
+    const int kernel = static_cast<int>(m.kernel);
     const double re = m.reGradient, re2 = re * re;
     double sum = 0;
     for (const std::uint32_t* j = neighbours.begin(i); j != neighbours.end(i); ++j) {
         const double dx = s.x[*j] - s.x[i], dy = s.y[*j] - s.y[i], dz = s.z[*j] - s.z[i];
         const double r2 = dx * dx + dy * dy + dz * dz;
-        if (r2 >= re2 || r2 <= 0) continue;
-        const double w = kernelWeight(m.kernel, std::sqrt(r2), re);
-        sum += ((s.u[*j] - s.u[i]) * dx + (s.v[*j] - s.v[i]) * dy + (s.w[*j] - s.w[i]) * dz) / r2 * w;
+        if (r2 >= re2) continue;
+        mps_divergence_add(&sum, kernel, re, r2, dx, dy, dz, s.u[*j] - s.u[i], s.v[*j] - s.v[i], s.w[*j] - s.w[i]);
     }
-    return k.dimensions / m.n0Gradient * sum;
+    return sum;
+}
+
+}  // namespace
+
+double velocityDivergence(const StepConstants& k, const NeighbourList& neighbours, const Particles& s,
+                          std::size_t i) {
+    return mps_velocity_divergence(mps_gradient_scale(k.dimensions, k.model.n0Gradient),
+                                   divergenceSum(k.model, neighbours, s, i));
 }
 
 void pressureSource(const StepConstants& k, const NeighbourList& neighbours, const Particles& s,
                     const std::vector<double>& numberDensity, double dt, std::vector<double>& source) {
     const MpsModel& m = k.model;
-    const double n0 = m.n0NumberDensity;
+    const int scheme = static_cast<int>(m.source);
+    const double densityFactor = mps_density_source_factor(m.rho, dt);
+    const double divergenceFactor = mps_divergence_source_factor(m.gamma, m.rho, dt);
     source.resize(s.size());
     for (std::size_t i = 0; i < s.size(); ++i) {
-        const double compression = -m.rho / (dt * dt) * (numberDensity[i] - n0) / n0;
-        if (m.source == PressureSourceType::Density || s.type[i] == MPS_DUMMY)
-            source[i] = compression;
-        else
-            source[i] = (1 - m.gamma) * m.rho / dt * velocityDivergence(k, neighbours, s, i) + m.gamma * compression;
+        const double divergence =
+            mps_source_needs_divergence(scheme, s.type[i]) ? velocityDivergence(k, neighbours, s, i) : 0;
+        source[i] = mps_pressure_source(scheme, s.type[i], numberDensity[i], m.n0NumberDensity, densityFactor,
+                                        divergenceFactor, m.gamma, divergence);
     }
 }
 

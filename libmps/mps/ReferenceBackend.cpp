@@ -6,15 +6,15 @@
 
 #include "mps/Collision.hpp"
 #include "mps/ExplicitStep.hpp"
+#include "mps/PressureEquation.hpp"
 #include "mps/PressureGradient.hpp"
 #include "mps/PressureSource.hpp"
 #include "mps/StepCheck.hpp"
 #include "mps/SurfaceDetection.hpp"
-#include "mps_common.h"
 
 namespace mps {
 
-ReferenceBackend::ReferenceBackend(const StepConstants& constants) : constants_(constants) {
+ReferenceBackend::ReferenceBackend(const StepConstants& constants) : Backend(constants) {
     if (constants.model.spacing <= 0) throw std::logic_error("the cpu reference needs an MPS model");
     solver_.emplace(constants.model.solver);
 }
@@ -24,7 +24,7 @@ void ReferenceBackend::setState(const Particles& particles) {
     state_.n.assign(state_.size(), 0.0);
     state_.surface.assign(state_.size(), 0);
     findNeighbours();
-    updateNumberDensity();
+    numberDensityAndSurface();
 }
 
 void ReferenceBackend::getState(Particles& particles) {
@@ -56,56 +56,57 @@ void ReferenceBackend::restoreGoodState() {
 }
 
 void ReferenceBackend::findNeighbours() {
-    PhaseTimers::Scope scope(phases_, "neighbour search");
-    cells_.build(state_, constants_.model.largestRadius());
-    neighbours_.build(cells_, state_, constants_.model.largestRadius());
+    const double radius = constants().model.largestRadius();
+    cells_.build(state_, radius);
+    neighbours_.build(cells_, state_, radius);
 }
 
-void ReferenceBackend::updateNumberDensity() {
-    PhaseTimers::Scope scope(phases_, "number density, surface");
-    numberDensityAndSurface(constants_, neighbours_, state_, numberDensity_, state_.surface);
+void ReferenceBackend::predict(double dt, const std::vector<MotionState>& motions) {
+    explicitStep(constants(), neighbours_, dt, state_, scratch_);
+    moveWalls(motions, state_);
+}
+
+void ReferenceBackend::collide(double dt) {
+    cells_.build(state_, constants().model.largestRadius());
+    mps::collide(constants(), cells_, dt, state_, scratch_);
+}
+
+void ReferenceBackend::numberDensityAndSurface() {
+    mps::numberDensityAndSurface(constants(), neighbours_, state_, numberDensity_, state_.surface);
     for (std::size_t i = 0; i < state_.size(); ++i)
-        state_.n[i] = numberDensity_[i] / constants_.model.n0NumberDensity;
+        state_.n[i] = numberDensity_[i] / constants().model.n0NumberDensity;
 }
 
-StepReport ReferenceBackend::advance(double dt, const std::vector<MotionState>& motions) {
-    Particles& s = state_;
-    const MpsModel& m = constants_.model;
+void ReferenceBackend::pressureSource(double dt) {
+    mps::pressureSource(constants(), neighbours_, state_, numberDensity_, dt, source_);
+}
+
+void ReferenceBackend::assemblePressureEquation() {
+    mps::assemblePressureEquation(constants(), neighbours_, state_, state_.surface, source_, system_);
+}
+
+PressureSolveReport ReferenceBackend::solvePressure() {
+    PressureSolveReport report = solver_->solve(system_, state_.p);
+    report.matrixEntries = system_.value.size();
+    return report;
+}
+
+void ReferenceBackend::clampNegativePressure() {
+    for (double& p : state_.p) p = std::max(p, 0.0);
+}
+
+void ReferenceBackend::correctByPressure(double dt) {
+    mps::correctByPressure(constants(), neighbours_, dt, state_, scratch_);
+}
+
+StepReport ReferenceBackend::checkParticles() {
+    const Particles& s = state_;
     StepReport report;
-    findNeighbours();
-    {
-        PhaseTimers::Scope scope(phases_, "explicit step");
-        explicitStep(constants_, neighbours_, dt, s, scratch_);
-        moveWalls(motions, s);
-    }
-    if (m.collision) {
-        PhaseTimers::Scope scope(phases_, "collision");
-        cells_.build(s, m.largestRadius());
-        collide(constants_, cells_, dt, s, scratch_);
-    }
-    findNeighbours();
-    updateNumberDensity();
-    {
-        PhaseTimers::Scope scope(phases_, "PPE assembly");
-        pressureSource(constants_, neighbours_, s, numberDensity_, dt, source_);
-        assemblePressureEquation(constants_, neighbours_, s, s.surface, source_, system_);
-    }
-    {
-        PhaseTimers::Scope scope(phases_, "PPE solve");
-        report.pressure = solver_->solve(system_, s.p);
-        report.pressure.matrixEntries = system_.value.size();
-        if (m.clampNegativePressure)
-            for (double& p : s.p) p = std::max(p, 0.0);
-    }
-    {
-        PhaseTimers::Scope scope(phases_, "correction");
-        correctByPressure(constants_, neighbours_, dt, s, scratch_);
-    }
     for (std::size_t i = 0; i < s.size(); ++i) {
         if (s.type[i] == MPS_FLUID)
-            report.maxFluidSpeed = std::max(report.maxFluidSpeed, std::sqrt(s.u[i] * s.u[i] + s.v[i] * s.v[i] +
-                                                                            s.w[i] * s.w[i]));
-        if (report.badParticle < 0 && !particleIsGood(constants_, s.x[i], s.y[i], s.z[i], s.u[i], s.v[i], s.w[i]))
+            report.maxFluidSpeed =
+                std::max(report.maxFluidSpeed, std::sqrt(s.u[i] * s.u[i] + s.v[i] * s.v[i] + s.w[i] * s.w[i]));
+        if (report.badParticle < 0 && !particleIsGood(constants(), s.x[i], s.y[i], s.z[i], s.u[i], s.v[i], s.w[i]))
             report.badParticle = static_cast<int>(i);
     }
     return report;

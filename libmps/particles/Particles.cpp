@@ -26,4 +26,13 @@ std::size_t Particles::count(ParticleType t) const {
     return static_cast<std::size_t>(std::count(type.begin(), type.end(), static_cast<std::int32_t>(t)));
 }
 
+const char* particleTypeName(int type) {
+    switch (type) {
+        case MPS_FLUID: return "fluid";
+        case MPS_WALL: return "wall";
+        case MPS_DUMMY: return "dummy";
+        default: return "unknown";
+    }
+}
+
 }  // namespace mps

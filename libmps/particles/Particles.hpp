@@ -5,9 +5,15 @@
 #include <cstdint>
 #include <vector>
 
+#include "formulas/ParticleTypes.h"
+
 namespace mps {
 
-enum class ParticleType : int { Fluid = 0, Wall = 1, Dummy = 2 };
+// The types of formulas/ParticleTypes.h, the one definition host and device share.
+enum class ParticleType : int { Fluid = MPS_FLUID, Wall = MPS_WALL, Dummy = MPS_DUMMY };
+
+// "fluid", "wall" or "dummy".
+const char* particleTypeName(int type);
 
 struct Particles {
     int dimensions = 3;

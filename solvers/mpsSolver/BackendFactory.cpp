@@ -4,7 +4,7 @@
 
 #include "mps/ReferenceBackend.hpp"
 #ifdef MPS_WITH_OPENCL
-#include "OpenCl.hpp"
+#include "OpenClBackend.hpp"
 #endif
 
 namespace mps {
@@ -16,7 +16,7 @@ std::unique_ptr<Backend> makeBackend(const Case& c, const StepConstants& constan
         return std::make_unique<ReferenceBackend>(constants);
     }
 #ifdef MPS_WITH_OPENCL
-    KernelFeatures features;
+    ProgramFeatures features;
     features.motion = !c.motions.empty();
     return makeOpenClBackend(b, constants, features, log);
 #else

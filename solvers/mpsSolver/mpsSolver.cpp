@@ -4,7 +4,7 @@
 
 #include "Arguments.hpp"
 #include "BackendFactory.hpp"
-#include "mps/Simulation.hpp"
+#include "run/Simulation.hpp"
 
 int main(int argc, char** argv) {
     using namespace mps;

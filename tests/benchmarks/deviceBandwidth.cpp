@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <string>
 
-#include "ClWrapper.hpp"
+#include "ClBindings.hpp"
 #include "OpenClDevices.hpp"
 
 int main(int argc, char** argv) {

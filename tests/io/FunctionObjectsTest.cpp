@@ -7,7 +7,7 @@
 
 #include "TestCase.hpp"
 #include "case/Case.hpp"
-#include "io/FunctionObjects.hpp"
+#include "run/FunctionObjects.hpp"
 #include "particles/ParticleGenerator.hpp"
 
 using namespace mps;

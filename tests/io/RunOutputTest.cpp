@@ -12,7 +12,7 @@
 #include "TestCase.hpp"
 #include "io/RestartState.hpp"
 #include "mps/ReferenceBackend.hpp"
-#include "mps/Simulation.hpp"
+#include "run/Simulation.hpp"
 
 using namespace mps;
 

@@ -11,61 +11,15 @@
 #include <sstream>
 
 #include "Lattice.hpp"
-#include "OpenCl.hpp"
+#include "OnDevice.hpp"
 #include "OpenClDevices.hpp"
 #include "TestCase.hpp"
 #include "mps/ReferenceBackend.hpp"
-#include "mps/Simulation.hpp"
-#include "mps_common.h"
-#include "particles/ParticleGenerator.hpp"
 
 using namespace mps;
+using namespace mps::test;
 
 namespace {
-
-BackendSettings device(const std::string& precision = "double") {
-    BackendSettings b;
-    b.type = "opencl";
-    b.precision = precision;
-    return b;
-}
-
-// A case, its particles and constants, as the solver sets them up.
-struct CaseSetup {
-    Case c;
-    Particles particles;
-    StepConstants k;
-
-    explicit CaseSetup(const std::filesystem::path& dir) : c(readCase(dir)) {
-        particles = generateParticles(c);
-        k = makeStepConstants(c, particles);
-    }
-    std::vector<MotionState> motionAt(double t) const { return motionStates(c, t); }
-};
-
-std::unique_ptr<Backend> openCl(const CaseSetup& s, const std::string& precision = "double") {
-    std::ostringstream log;
-    return makeOpenClBackend(device(precision), s.k, {!s.c.motions.empty()}, log);
-}
-
-struct Difference {
-    double position = 0, velocity = 0, pressure = 0;  // largest, relative to l0, the fastest speed, the largest p
-};
-
-Difference compare(const Particles& want, const Particles& got, double l0) {
-    Difference d;
-    double fastest = 1e-12, highest = 1e-12;
-    for (std::size_t i = 0; i < want.size(); ++i) {
-        fastest = std::max(fastest, std::hypot(want.u[i], want.v[i], want.w[i]));
-        highest = std::max(highest, std::fabs(want.p[i]));
-    }
-    for (std::size_t i = 0; i < want.size(); ++i) {
-        d.position = std::max(d.position, std::hypot(want.x[i] - got.x[i], want.y[i] - got.y[i], want.z[i] - got.z[i]) / l0);
-        d.velocity = std::max(d.velocity, std::hypot(want.u[i] - got.u[i], want.v[i] - got.v[i], want.w[i] - got.w[i]) / fastest);
-        d.pressure = std::max(d.pressure, std::fabs(want.p[i] - got.p[i]) / highest);
-    }
-    return d;
-}
 
 // Runs `steps` steps of `dt` on both backends from the case's initial state.
 Difference runBoth(const CaseSetup& s, int steps, double dt, const std::string& precision) {
@@ -87,8 +41,6 @@ Difference runBoth(const CaseSetup& s, int steps, double dt, const std::string& 
                 s.c.name.c_str(), steps, precision.c_str(), d.position, d.velocity, d.pressure);
     return d;
 }
-
-std::filesystem::path tutorial(const std::string& name) { return std::filesystem::path(MPS_TUTORIALS_DIR) / name; }
 
 }  // namespace
 
@@ -344,8 +296,8 @@ TEST(OpenClBackend, KernelBuildFailureNamesProgramOptionsDeviceAndLog) {
     DeviceChoice choice = chooseDevice(BackendSettings{});
     cl::Context context(choice.device);
     try {
-        // check.cl alone lacks mps_common.h's definitions.
-        buildProgram(context, choice.device, "broken", {"kernels/check.cl"}, "-cl-std=CL1.2 -DREAL=float");
+        // check.cl alone lacks the formulas' definitions.
+        buildProgram(context, choice.device, "broken", {"programs/check.cl"}, "-cl-std=CL1.2 -DREAL=float");
         FAIL();
     } catch (const std::runtime_error& e) {
         const std::string message = e.what();

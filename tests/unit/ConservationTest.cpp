@@ -13,7 +13,7 @@
 #include "mps/NeighbourList.hpp"
 #include "mps/PressureGradient.hpp"
 #include "mps/ReferenceBackend.hpp"
-#include "mps_common.h"
+#include "formulas/ParticleTypes.h"
 
 using namespace mps;
 using namespace mps::test;

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "mps/TimeControl.hpp"
+#include "run/TimeControl.hpp"
 
 using mps::ControlSettings;
 using mps::TimeControl;

@@ -15,7 +15,7 @@
 
 #include "TestCase.hpp"
 #include "ValidationRun.hpp"
-#include "mps_common.h"
+#include "formulas/ParticleTypes.h"
 
 using namespace mps;
 using namespace mps::test;

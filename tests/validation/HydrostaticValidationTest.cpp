@@ -12,7 +12,7 @@
 #include <sstream>
 
 #include "ValidationRun.hpp"
-#include "mps_common.h"
+#include "formulas/ParticleTypes.h"
 
 using namespace mps;
 using namespace mps::test;

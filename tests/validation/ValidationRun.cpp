@@ -8,9 +8,9 @@
 
 #include "TestCase.hpp"
 #include "mps/ReferenceBackend.hpp"
-#include "mps/Simulation.hpp"
+#include "run/Simulation.hpp"
 #ifdef MPS_WITH_OPENCL
-#include "OpenCl.hpp"
+#include "OpenClBackend.hpp"
 #endif
 
 namespace mps::test {

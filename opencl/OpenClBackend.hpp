@@ -1,5 +1,6 @@
 #pragma once
-// The OpenCL backend as the rest of clMPS sees it: no OpenCL type leaks out.
+// The OpenCL backend as the rest of clMPS sees it, without OpenCL types
+// (ClBindings.hpp is the header with them, for opencl/ alone).
 
 #include <memory>
 #include <ostream>
@@ -11,8 +12,8 @@
 
 namespace mps {
 
-// Structure of the case that selects kernel code (-D defines).
-struct KernelFeatures {
+// Structure of the case that selects program code (-D defines).
+struct ProgramFeatures {
     bool motion = false;
 };
 
@@ -20,10 +21,10 @@ struct KernelFeatures {
 void listOpenClDevices(std::ostream& out);
 
 // Picks the device from `settings` (platform substring, device index or
-// auto: the first GPU, else the first device) and builds the kernels.
+// auto: the first GPU, else the first device) and builds the programs.
 // Throws std::runtime_error with the build log on failure.
 std::unique_ptr<Backend> makeOpenClBackend(const BackendSettings& settings, const StepConstants& constants,
-                                           const KernelFeatures& features, std::ostream& log);
+                                           const ProgramFeatures& features, std::ostream& log);
 
 // For tests, one device stage alone: the ids of the particles within `radius`
 // of each particle by the device cell list (cells of the model's largest

@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "formulas/ParticleTypes.h"
 #include "io/TimeName.hpp"
 #include "mps/KernelWeight.hpp"
 
@@ -80,11 +81,11 @@ std::vector<double> probePressures(const Case& c, const FunctionObjectSettings& 
         const Vector3& l = f.locations[q];
         double weighted = 0, weights = 0;
         for (const ParticleSample& s : near[q]) {
-            if (s.type == static_cast<int>(ParticleType::Dummy)) continue;
+            if (!mps_has_pressure(s.type)) continue;  // dummies carry no pressure
             const double dx = s.x - l[0], dy = s.y - l[1];
             const double dz = c.particles.dimensions == 3 ? s.z - l[2] : 0.0;
             const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
-            const double w = kernelWeight(kernelTypeOf(c.schemes), std::max(r, 1e-9 * re), re);
+            const double w = kernelWeight(kernelChoices().of(c.schemes.kernel).value, std::max(r, 1e-9 * re), re);
             weighted += w * s.p;
             weights += w;
         }

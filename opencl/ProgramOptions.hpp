@@ -1,12 +1,12 @@
 #pragma once
 // The program every OpenCL backend stage is built from: its source files and
-// its -D defines (structure only; numbers are kernel arguments).
+// its -D defines (structure only; numbers are program arguments).
 
 #include <string>
 #include <vector>
 
-#include "ClWrapper.hpp"
-#include "OpenCl.hpp"
+#include "ClBindings.hpp"
+#include "OpenClBackend.hpp"
 
 namespace mps {
 
@@ -21,13 +21,17 @@ std::size_t rowLanesFor(const cl::Device& device, int dimensions);
 // (tests/benchmarks/RESULTS.md).
 int cellReachFor(std::size_t rowLanes);
 
-std::string buildOptions(const StepConstants& k, const KernelFeatures& f, bool isDouble, bool accDouble,
+// Precision, dimension and layout; the features the case uses (motion,
+// viscosity, collision); and for each model family its choice, from its
+// choice table: -D<family define>=<formula id>.
+std::string buildOptions(const StepConstants& k, const ProgramFeatures& f, bool isDouble, bool accDouble,
                          std::size_t workGroup, std::size_t rowLanes);
 
-// The sources, fp64.cl first where the sums are in double.
-std::vector<std::string> kernelFiles(bool accDouble);
+// The sources in the order they are compiled: fp64.cl first where the sums
+// are in double, the formulas (each after those it uses), then the programs.
+std::vector<std::string> programFiles(bool accDouble);
 
-// The work-group size of every kernel.
+// The work-group size of every program.
 std::size_t workGroupFor(const cl::Device& device);
 
 }  // namespace mps

@@ -8,6 +8,7 @@
 
 #include "case/Case.hpp"
 #include "mps/Backend.hpp"
+#include "mps/StepConstants.hpp"
 
 namespace mps {
 

@@ -2,7 +2,7 @@
  * per-point slots so the host reads back only those.  A slot count past
  * `capacity` tells the host to grow the slots and gather again. Particles
  * are reported by id (generation index), whatever order the arrays are in.
- * Build options: -DREAL -DDIM; mps_common.h is prepended by the host. */
+ * Build options: -DREAL -DDIM. */
 
 __kernel void gatherNear(const int count,
                          __global const REAL* x, __global const REAL* y, __global const REAL* z,

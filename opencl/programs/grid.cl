@@ -1,14 +1,12 @@
 /* The cell grid every neighbour loop walks: cells of side `cellSize` from
- * (gridX, gridY, gridZ), nx * ny * nz of them (nz = 1 in 2D), with the
- * particles of cell c at [cellStart[c], cellStart[c + 1]) of the sorted
- * arrays.  The same binning as the CPU reference's CellList.
- * Build options: -DREAL -DDIM; mps_common.h is prepended by the host. */
-
-#ifdef HAS_FP64
-typedef double acc_t;  /* sums that single precision would spoil */
-#else
-typedef float acc_t;
-#endif
+ * (gridX, gridY, gridZ), the low corner of the simulation domain, nx * ny *
+ * nz of them (nz = 1 in 2D), with the particles of cell c at
+ * [cellStart[c], cellStart[c + 1]) of the sorted arrays, by id within a
+ * cell. The cells are the largest radius over CELL_REACH wide (below). The
+ * cpu reference's CellList bins otherwise (cells of the largest radius from
+ * the particles' lowest corner), so sums over neighbours are added in
+ * another order there: the two backends agree to rounding, not to the bit.
+ * Build options: -DREAL -DDIM; the formulas (libmps/formulas) come first. */
 
 #define GRID_PARAMS const REAL gridX, const REAL gridY, const REAL gridZ, const REAL cellSize, \
                     const int nx, const int ny, const int nz, __global const int* cellStart
@@ -30,7 +28,7 @@ inline int cellKey(const REAL x, const REAL y, const REAL z, const REAL gridX, c
 /* for every particle j in the cells within CELL_REACH of the cell of
  * (px, py, pz), in ascending cell order, then index:
  *   FOR_EACH_NEIGHBOUR(px, py, pz, j) { ... } END_EACH_NEIGHBOUR
- * Cells are the neighbour radius over CELL_REACH wide (KernelOptions.hpp:
+ * Cells are the neighbour radius over CELL_REACH wide (ProgramOptions.hpp:
  * 2 on CPU devices, 1 on GPUs): with a reach of 2 the cells looked at cover
  * (5/6)^2 of the area of a reach of 1 in 2D, (5/6)^3 of the volume in 3D,
  * so fewer particles are looked at and turned away. The cells of a column
@@ -66,9 +64,3 @@ inline int cellKey(const REAL x, const REAL y, const REAL z, const REAL gridX, c
             }              \
         END_EACH_COLUMN_   \
     }
-
-#ifdef KERNEL_ORIGINAL
-#define WEIGHT(r, re) mps_weight_original(r, re)
-#else
-#define WEIGHT(r, re) mps_weight_improved(r, re)
-#endif

@@ -1,12 +1,12 @@
-// Test entry points (OpenCl.hpp): one device stage alone, on given input.
+// Test entry points (OpenClBackend.hpp): the neighbour search and the solver alone, on given input.
 
 #include <algorithm>
 
 #include "DeviceCellList.hpp"
 #include "DevicePressureSolver.hpp"
 #include "DeviceProgram.hpp"
-#include "KernelOptions.hpp"
-#include "OpenCl.hpp"
+#include "ProgramOptions.hpp"
+#include "OpenClBackend.hpp"
 #include "OpenClDevices.hpp"
 
 namespace mps {
@@ -17,9 +17,9 @@ template <class Real, class Acc>
 std::vector<std::vector<int>> neighboursOnDevice(const DeviceChoice& choice, const StepConstants& k,
                                                  const Particles& s, double radius, int cellReach) {
     const std::size_t wg = workGroupFor(choice.device);
-    // One lane a row builds with CELL_REACH 2, several with 1 (KernelOptions.cpp).
+    // One lane a row builds with CELL_REACH 2, several with 1 (ProgramOptions.cpp).
     const std::size_t rowLanes = cellReach == cellReachFor(1) ? 1 : 8;
-    DeviceProgram program(choice.device, kernelFiles(sizeof(Acc) == 8),
+    DeviceProgram program(choice.device, programFiles(sizeof(Acc) == 8),
                           buildOptions(k, {}, sizeof(Real) == 8, sizeof(Acc) == 8, wg, rowLanes), wg);
     const std::size_t n = s.size();
     cl::Buffer xyz[3], id = program.buffer<cl_int>(n), sorted[3], sortedId = program.buffer<cl_int>(n);
@@ -55,7 +55,7 @@ PressureSolveReport solveOnDevice(const DeviceChoice& choice, const PressureSolv
     StepConstants k;
     k.model.spacing = 1;
     const std::size_t lanes = rowLanes ? rowLanes : rowLanesFor(choice.device, 2);
-    DeviceProgram program(choice.device, kernelFiles(sizeof(Acc) == 8),
+    DeviceProgram program(choice.device, programFiles(sizeof(Acc) == 8),
                           buildOptions(k, {}, sizeof(Real) == 8, sizeof(Acc) == 8, wg, lanes), wg);
     const std::size_t n = sys.rows();
     std::vector<cl_int> diagonalAt(n, 0);

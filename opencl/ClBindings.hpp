@@ -1,6 +1,8 @@
 #pragma once
-// The one file that includes the OpenCL C++ bindings, pinned to OpenCL 1.2
-// (Debian 12's header fails to compile with minimum 120 and target 300).
+// The OpenCL C++ bindings: the one file that includes them (inside opencl/
+// only), pinned to OpenCL 1.2 (Debian 12's header fails to compile with
+// minimum 120 and target 300). OpenClBackend.hpp is the backend's header
+// without OpenCL types.
 
 #define CL_HPP_MINIMUM_OPENCL_VERSION 120
 #define CL_HPP_TARGET_OPENCL_VERSION 120

@@ -1,4 +1,4 @@
-#include "KernelOptions.hpp"
+#include "ProgramOptions.hpp"
 
 #include <algorithm>
 #include <sstream>
@@ -14,7 +14,7 @@ std::size_t rowLanesFor(const cl::Device& device, int dimensions) {
 
 int cellReachFor(std::size_t rowLanes) { return rowLanes == 1 ? 2 : 1; }
 
-std::string buildOptions(const StepConstants& k, const KernelFeatures& f, bool isDouble, bool accDouble,
+std::string buildOptions(const StepConstants& k, const ProgramFeatures& f, bool isDouble, bool accDouble,
                          std::size_t workGroup, std::size_t rowLanes) {
     const MpsModel& m = k.model;
     std::ostringstream o;
@@ -26,19 +26,22 @@ std::string buildOptions(const StepConstants& k, const KernelFeatures& f, bool i
     if (f.motion) o << " -DHAS_MOTION";
     if (m.nu > 0) o << " -DHAS_VISCOSITY";
     if (m.collision) o << " -DHAS_COLLISION";
-    if (m.kernel == KernelType::Original) o << " -DKERNEL_ORIGINAL";
-    if (m.surface == SurfaceDetectionType::Asymmetry) o << " -DSURFACE_ASYMMETRY";
-    if (m.source == PressureSourceType::Mixed) o << " -DSOURCE_MIXED";
-    if (m.gradient == PressureGradientType::Symmetric) o << " -DGRADIENT_SYMMETRIC";
+    o << ' ' << kernelChoices().buildOption(m.kernel) << ' ' << surfaceDetectionChoices().buildOption(m.surface)
+      << ' ' << pressureSourceChoices().buildOption(m.source) << ' '
+      << pressureGradientChoices().buildOption(m.gradient);
     return o.str();
 }
 
-std::vector<std::string> kernelFiles(bool accDouble) {
+std::vector<std::string> programFiles(bool accDouble) {
     std::vector<std::string> files;
-    if (accDouble) files.push_back("kernels/fp64.cl");
-    for (const char* f : {"mps_common.h", "kernels/grid.cl", "kernels/cells.cl", "kernels/scan.cl", "kernels/mps.cl",
-                          "kernels/ppe.cl", "kernels/linalg.cl", "kernels/check.cl", "kernels/gather.cl"})
-        files.push_back(f);
+    if (accDouble) files.push_back("programs/fp64.cl");
+    for (const char* f : {"Real.h", "ParticleTypes.h", "Weight.h", "Laplacian.h", "Kinematics.h", "Viscosity.h",
+                          "Collision.h", "SurfaceDetection.h", "PressureSource.h", "PressureEquation.h",
+                          "PressureGradient.h", "StepCheck.h"})
+        files.push_back(std::string("formulas/") + f);
+    for (const char* f : {"SolverSlots.h", "grid.cl", "cells.cl", "scan.cl", "mps.cl", "ppe.cl", "linalg.cl",
+                          "check.cl", "gather.cl"})
+        files.push_back(std::string("programs/") + f);
     return files;
 }
 

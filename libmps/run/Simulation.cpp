@@ -7,24 +7,19 @@
 #include <optional>
 #include <regex>
 
-#include "io/FunctionObjects.hpp"
 #include "io/PhaseTimers.hpp"
 #include "io/PvdWriter.hpp"
 #include "io/RestartState.hpp"
 #include "io/VtuWriter.hpp"
-#include "mps/TimeControl.hpp"
 #include "particles/ParticleGenerator.hpp"
+#include "run/FunctionObjects.hpp"
+#include "run/TimeControl.hpp"
 
 namespace mps {
 
 namespace {
 
 namespace fs = std::filesystem;
-
-const char* typeName(int type) {
-    static const char* names[] = {"fluid", "wall", "dummy"};
-    return type >= 0 && type <= 2 ? names[type] : "unknown";
-}
 
 // Removes the output of an earlier run that a fresh start replaces.
 void clearEarlierOutput(const Case& c) {
@@ -156,16 +151,14 @@ void Run::write(double time) {
 void Run::logModel(const MpsModel& m) {
     const SchemeSettings& s = case_.schemes;
     const PressureSolverSettings& p = case_.pressureSolver;
-    log_ << "MPS: kernel " << s.kernel << "; radii " << s.radiusNumberDensity << " " << s.radiusGradient << " "
-         << s.radiusLaplacian << " l0 (number density, gradient, Laplacian); n0 " << m.n0NumberDensity << " "
-         << m.n0Gradient << " " << m.n0Laplacian << ", lambda " << m.lambda / (m.spacing * m.spacing)
-         << " l0^2, |F|0 " << m.F0 << "\n"
-         << "     source " << s.pressureSource;
-    if (s.pressureSource == "mixed") log_ << " (gamma " << s.gamma << ")";
-    log_ << "; surface " << s.surfaceDetection << " (beta " << s.beta;
-    if (s.surfaceDetection == "asymmetry") log_ << ", alpha " << s.alpha;
-    log_ << "); gradient " << s.pressureGradient << "; negative pressure "
-         << (s.clampNegativePressure ? "clamped to 0" : "kept") << "; collision ";
+    log_ << "MPS: kernel " << kernelChoices().describe(s, s.kernel) << "; radii " << s.radiusNumberDensity << " "
+         << s.radiusGradient << " " << s.radiusLaplacian << " l0 (number density, gradient, Laplacian); n0 "
+         << m.n0NumberDensity << " " << m.n0Gradient << " " << m.n0Laplacian << ", lambda "
+         << m.lambda / (m.spacing * m.spacing) << " l0^2, |F|0 " << m.F0 << "\n"
+         << "     source " << pressureSourceChoices().describe(s, s.pressureSource) << "; surface "
+         << surfaceDetectionChoices().describe(s, s.surfaceDetection) << "; gradient "
+         << pressureGradientChoices().describe(s, s.pressureGradient) << "\n"
+         << "     negative pressure " << (s.clampNegativePressure ? "clamped to 0" : "kept") << "; collision ";
     if (s.collision)
         log_ << s.collisionDistance << " l0, coefficient " << s.collisionCoefficient;
     else
@@ -223,7 +216,7 @@ int Run::diverged(const StepReport& report, double failedTime) {
     if (report.pressure.solved && !std::isfinite(report.pressure.finalResidual))
         log_ << "the pressure equation's residual is not finite; ";
     log_
-         << typeName(failed.type[i]) << " particle id " << failed.id[i] << " at (" << failed.x[i] << ' '
+         << particleTypeName(failed.type[i]) << " particle id " << failed.id[i] << " at (" << failed.x[i] << ' '
          << failed.y[i] << ' ' << failed.z[i] << ") with velocity (" << failed.u[i] << ' ' << failed.v[i] << ' '
          << failed.w[i] << ") is "
          << (std::isfinite(failed.x[i] + failed.y[i] + failed.z[i] + failed.u[i] + failed.v[i] + failed.w[i])

@@ -1,4 +1,4 @@
-/* The divergence test after a step (StepCheck.hpp) and, per work-group, the
+/* The divergence test after a step (formulas/StepCheck.h) and, per work-group, the
  * fastest fluid speed and the smallest id of a bad particle, so the host
  * reads back one small block per step. */
 
@@ -20,12 +20,8 @@ void checkStep(const int count,
     if (i < count) {
         const REAL xi = x[i], yi = y[i], zi = z[i], ui = u[i], vi = v[i], wi = w[i];
         if (type[i] == MPS_FLUID) speed = sqrt(ui * ui + vi * vi + wi * wi);
-        const bool finite = isfinite(xi) && isfinite(yi) && isfinite(zi) &&
-                            isfinite(ui) && isfinite(vi) && isfinite(wi);
-        bool inside = xi >= minX && xi <= maxX && yi >= minY && yi <= maxY;
-#if DIM == 3
-        inside = inside && zi >= minZ && zi <= maxZ;
-#endif
+        const bool finite = mps_particle_is_finite(xi, yi, zi, ui, vi, wi);
+        const bool inside = mps_particle_is_inside(DIM, xi, yi, zi, minX, minY, minZ, maxX, maxY, maxZ);
         if (!finite || !inside) bad = id[i];
         if (!finite && type[i] == MPS_FLUID) speed = INFINITY;
     }

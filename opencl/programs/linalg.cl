@@ -1,9 +1,9 @@
 /* Jacobi-preconditioned CG and BiCGSTAB on the CSR system, with the scalars
- * (alpha, beta, omega, rho, residuals) kept on the device: vector kernels
+ * (alpha, beta, omega, rho, residuals) kept on the device: the vector updates
  * write per-work-group partial sums, reduceScalars (one work-group) adds them
  * and updates the scalars, and the host reads back only the residual to
  * decide when to stop. The same algorithms as Eigen's (PressureSolver.cpp).
- * The matrix is in REAL; every vector of the solver is in acc_t (double
+ * The matrix is in REAL; every vector of the solver is in mps_acc (double
  * where the device has it), so precision single still reaches a residual
  * of 1e-8 on the system as stored.
  *
@@ -14,27 +14,10 @@
  * barrier: no barriers, a partial sum per work-item, and each reduction in
  * one launch by one work-item together with the updates that wait for it. */
 
-/* Slots of the scalar buffer. */
-#define S_ALPHA 0
-#define S_BETA 1
-#define S_OMEGA 2
-#define S_RHO 3
-#define S_RZ 4
-#define S_RR 5
-#define S_BB 6
-#define S_COUNT 8
-
-/* What reduceScalars does with the two sums (a, b) it has added up. */
-#define OP_RESIDUAL 0   /* a = r.r, b = b.b; starts both solvers: rho = r0.r = r.r, alpha = omega = 1 */
-#define OP_CG_ALPHA 1   /* a = p.q:  alpha = rz / p.q */
-#define OP_CG_BETA 2    /* a = r.z, b = r.r:  beta = r.z / rz, rz = r.z */
-#define OP_CG_START 3   /* a = r.z, b = r.r */
-#define OP_BICG_ALPHA 4 /* a = r0.v:  alpha = rho / r0.v */
-#define OP_BICG_OMEGA 5 /* a = t.s, b = t.t:  omega = t.s / t.t */
-#define OP_BICG_RHO 6   /* a = r0.r, b = r.r:  beta = (rho'/rho)(alpha/omega), rho = rho' */
+/* The slots of the scalar buffer and the operations of reduceScalars: SolverSlots.h. */
 
 /* Leaves the work-group's sums of a and b in sa[0] and sb[0]. */
-inline void treeSums(acc_t a, acc_t b, __local acc_t* sa, __local acc_t* sb)
+inline void treeSums(mps_acc a, mps_acc b, __local mps_acc* sa, __local mps_acc* sb)
 {
     const int lid = get_local_id(0);
     sa[lid] = a;
@@ -54,13 +37,13 @@ inline void treeSums(acc_t a, acc_t b, __local acc_t* sa, __local acc_t* sb)
  * at every barrier) each work-item writes its own pair instead, and
  * reduceScalars adds them all. */
 #ifdef PARTIAL_PER_ITEM
-inline void groupSums(acc_t a, acc_t b, __local acc_t* sa, __local acc_t* sb, __global acc_t* partial)
+inline void groupSums(mps_acc a, mps_acc b, __local mps_acc* sa, __local mps_acc* sb, __global mps_acc* partial)
 {
     partial[2 * get_global_id(0)] = a;
     partial[2 * get_global_id(0) + 1] = b;
 }
 #else
-inline void groupSums(acc_t a, acc_t b, __local acc_t* sa, __local acc_t* sb, __global acc_t* partial)
+inline void groupSums(mps_acc a, mps_acc b, __local mps_acc* sa, __local mps_acc* sb, __global mps_acc* partial)
 {
     treeSums(a, b, sa, sb);
     if (get_local_id(0) == 0) {
@@ -70,31 +53,31 @@ inline void groupSums(acc_t a, acc_t b, __local acc_t* sa, __local acc_t* sb, __
 }
 #endif
 
-inline acc_t rowTimes(const int i, __global const int* rowStart, __global const int* column,
-                      __global const REAL* value, __global const acc_t* x)
+inline mps_acc rowTimes(const int i, __global const int* rowStart, __global const int* column,
+                      __global const REAL* value, __global const mps_acc* x)
 {
-    acc_t sum = 0;
+    mps_acc sum = 0;
     for (int e = rowStart[i]; e < rowStart[i + 1]; ++e) sum += value[e] * x[column[e]];
     return sum;
 }
 
 __kernel void jacobiInverse(const int n, __global const int* diagonalAt, __global const REAL* value,
-                            const int precondition, __global acc_t* inverseDiagonal)
+                            const int precondition, __global mps_acc* inverseDiagonal)
 {
     const int i = get_global_id(0);
-    if (i < n) inverseDiagonal[i] = precondition ? 1 / (acc_t)value[diagonalAt[i]] : 1;
+    if (i < n) inverseDiagonal[i] = precondition ? 1 / (mps_acc)value[diagonalAt[i]] : 1;
 }
 
 /* r = b - A x; partials r.r and b.b. */
 __kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1)))
 void residual(const int n, __global const int* rowStart, __global const int* column, __global const REAL* value,
-              __global const acc_t* x, __global const acc_t* b, __global acc_t* r, __global acc_t* partial)
+              __global const mps_acc* x, __global const mps_acc* b, __global mps_acc* r, __global mps_acc* partial)
 {
-    __local acc_t sa[WORK_GROUP], sb[WORK_GROUP];
+    __local mps_acc sa[WORK_GROUP], sb[WORK_GROUP];
     const int i = get_global_id(0);
-    acc_t rr = 0, bb = 0;
+    mps_acc rr = 0, bb = 0;
     if (i < n) {
-        const acc_t ri = b[i] - rowTimes(i, rowStart, column, value, x);
+        const mps_acc ri = b[i] - rowTimes(i, rowStart, column, value, x);
         r[i] = ri;
         rr = ri * ri;
         bb = b[i] * b[i];
@@ -111,15 +94,15 @@ void residual(const int n, __global const int* rowStart, __global const int* col
 #endif
 __kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1)))
 void multiply(const int n, __global const int* rowStart, __global const int* column, __global const REAL* value,
-              __global const acc_t* x, __global acc_t* y, __global const acc_t* a, __global acc_t* partial)
+              __global const mps_acc* x, __global mps_acc* y, __global const mps_acc* a, __global mps_acc* partial)
 {
-    __local acc_t sa[WORK_GROUP], sb[WORK_GROUP];
+    __local mps_acc sa[WORK_GROUP], sb[WORK_GROUP];
     const int lid = get_local_id(0);
-    acc_t ay = 0, yy = 0;
+    mps_acc ay = 0, yy = 0;
 #if ROW_LANES == 1
     const int i = get_global_id(0);
     if (i < n) {
-        const acc_t yi = rowTimes(i, rowStart, column, value, x);
+        const mps_acc yi = rowTimes(i, rowStart, column, value, x);
         y[i] = yi;
         ay = a[i] * yi;
         yy = yi * yi;
@@ -129,7 +112,7 @@ void multiply(const int n, __global const int* rowStart, __global const int* col
     for (int first = get_group_id(0) * WORK_GROUP; first < (get_group_id(0) + 1) * WORK_GROUP;
          first += WORK_GROUP / ROW_LANES) {
         const int i = first + lid / ROW_LANES;
-        acc_t sum = 0;
+        mps_acc sum = 0;
         if (i < n)
             for (int e = rowStart[i] + lane; e < rowStart[i + 1]; e += ROW_LANES) sum += value[e] * x[column[e]];
         sa[lid] = sum;
@@ -139,7 +122,7 @@ void multiply(const int n, __global const int* rowStart, __global const int* col
             barrier(CLK_LOCAL_MEM_FENCE);
         }
         if (lane == 0 && i < n) {
-            const acc_t yi = sa[lid];
+            const mps_acc yi = sa[lid];
             y[i] = yi;
             ay += a[i] * yi;
             yy += yi * yi;
@@ -152,14 +135,14 @@ void multiply(const int n, __global const int* rowStart, __global const int* col
 
 /* z = M^-1 r, partials r.z and r.r (the start of CG). */
 __kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1)))
-void precondition(const int n, __global const acc_t* r, __global const acc_t* inverseDiagonal, __global acc_t* z,
-                  __global acc_t* partial)
+void precondition(const int n, __global const mps_acc* r, __global const mps_acc* inverseDiagonal, __global mps_acc* z,
+                  __global mps_acc* partial)
 {
-    __local acc_t sa[WORK_GROUP], sb[WORK_GROUP];
+    __local mps_acc sa[WORK_GROUP], sb[WORK_GROUP];
     const int i = get_global_id(0);
-    acc_t rz = 0, rr = 0;
+    mps_acc rz = 0, rr = 0;
     if (i < n) {
-        const acc_t zi = inverseDiagonal[i] * r[i];
+        const mps_acc zi = inverseDiagonal[i] * r[i];
         z[i] = zi;
         rz = r[i] * zi;
         rr = r[i] * r[i];
@@ -167,7 +150,7 @@ void precondition(const int n, __global const acc_t* r, __global const acc_t* in
     groupSums(rz, rr, sa, sb, partial);
 }
 
-__kernel void copyVector(const int n, __global const acc_t* from, __global acc_t* to)
+__kernel void copyVector(const int n, __global const mps_acc* from, __global mps_acc* to)
 {
     const int i = get_global_id(0);
     if (i < n) to[i] = from[i];
@@ -175,19 +158,19 @@ __kernel void copyVector(const int n, __global const acc_t* from, __global acc_t
 
 /* CG: x += alpha p, r -= alpha q, z = M^-1 r; partials r.z and r.r. */
 __kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1)))
-void cgUpdate(const int n, __global const acc_t* scalars, __global const acc_t* p, __global const acc_t* q,
-              __global const acc_t* inverseDiagonal, __global acc_t* x, __global acc_t* r, __global acc_t* z,
-              __global acc_t* partial)
+void cgUpdate(const int n, __global const mps_acc* scalars, __global const mps_acc* p, __global const mps_acc* q,
+              __global const mps_acc* inverseDiagonal, __global mps_acc* x, __global mps_acc* r, __global mps_acc* z,
+              __global mps_acc* partial)
 {
-    __local acc_t sa[WORK_GROUP], sb[WORK_GROUP];
+    __local mps_acc sa[WORK_GROUP], sb[WORK_GROUP];
     const int i = get_global_id(0);
-    acc_t rz = 0, rr = 0;
+    mps_acc rz = 0, rr = 0;
     if (i < n) {
-        const acc_t alpha = scalars[S_ALPHA];
+        const mps_acc alpha = scalars[S_ALPHA];
         x[i] += alpha * p[i];
-        const acc_t ri = r[i] - alpha * q[i];
+        const mps_acc ri = r[i] - alpha * q[i];
         r[i] = ri;
-        const acc_t zi = inverseDiagonal[i] * ri;
+        const mps_acc zi = inverseDiagonal[i] * ri;
         z[i] = zi;
         rz = ri * zi;
         rr = ri * ri;
@@ -196,49 +179,49 @@ void cgUpdate(const int n, __global const acc_t* scalars, __global const acc_t* 
 }
 
 /* CG: p = z + beta p. */
-__kernel void cgDirection(const int n, __global const acc_t* scalars, __global const acc_t* z, __global acc_t* p)
+__kernel void cgDirection(const int n, __global const mps_acc* scalars, __global const mps_acc* z, __global mps_acc* p)
 {
     const int i = get_global_id(0);
     if (i < n) p[i] = z[i] + scalars[S_BETA] * p[i];
 }
 
 /* BiCGSTAB: p = r + beta (p - omega v), y = M^-1 p. */
-__kernel void bicgDirection(const int n, __global const acc_t* scalars, __global const acc_t* r,
-                            __global const acc_t* v, __global const acc_t* inverseDiagonal, __global acc_t* p,
-                            __global acc_t* y)
+__kernel void bicgDirection(const int n, __global const mps_acc* scalars, __global const mps_acc* r,
+                            __global const mps_acc* v, __global const mps_acc* inverseDiagonal, __global mps_acc* p,
+                            __global mps_acc* y)
 {
     const int i = get_global_id(0);
     if (i >= n) return;
-    const acc_t pi = r[i] + scalars[S_BETA] * (p[i] - scalars[S_OMEGA] * v[i]);
+    const mps_acc pi = r[i] + scalars[S_BETA] * (p[i] - scalars[S_OMEGA] * v[i]);
     p[i] = pi;
     y[i] = inverseDiagonal[i] * pi;
 }
 
 /* BiCGSTAB: s = r - alpha v, z = M^-1 s. */
-__kernel void bicgHalfStep(const int n, __global const acc_t* scalars, __global const acc_t* r,
-                           __global const acc_t* v, __global const acc_t* inverseDiagonal, __global acc_t* s,
-                           __global acc_t* z)
+__kernel void bicgHalfStep(const int n, __global const mps_acc* scalars, __global const mps_acc* r,
+                           __global const mps_acc* v, __global const mps_acc* inverseDiagonal, __global mps_acc* s,
+                           __global mps_acc* z)
 {
     const int i = get_global_id(0);
     if (i >= n) return;
-    const acc_t si = r[i] - scalars[S_ALPHA] * v[i];
+    const mps_acc si = r[i] - scalars[S_ALPHA] * v[i];
     s[i] = si;
     z[i] = inverseDiagonal[i] * si;
 }
 
 /* BiCGSTAB: x += alpha y + omega z, r = s - omega t; partials r0.r and r.r. */
 __kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1)))
-void bicgUpdate(const int n, __global const acc_t* scalars, __global const acc_t* y, __global const acc_t* z,
-                __global const acc_t* s, __global const acc_t* t, __global const acc_t* r0, __global acc_t* x,
-                __global acc_t* r, __global acc_t* partial)
+void bicgUpdate(const int n, __global const mps_acc* scalars, __global const mps_acc* y, __global const mps_acc* z,
+                __global const mps_acc* s, __global const mps_acc* t, __global const mps_acc* r0, __global mps_acc* x,
+                __global mps_acc* r, __global mps_acc* partial)
 {
-    __local acc_t sa[WORK_GROUP], sb[WORK_GROUP];
+    __local mps_acc sa[WORK_GROUP], sb[WORK_GROUP];
     const int i = get_global_id(0);
-    acc_t r0r = 0, rr = 0;
+    mps_acc r0r = 0, rr = 0;
     if (i < n) {
-        const acc_t alpha = scalars[S_ALPHA], omega = scalars[S_OMEGA];
+        const mps_acc alpha = scalars[S_ALPHA], omega = scalars[S_OMEGA];
         x[i] += alpha * y[i] + omega * z[i];
-        const acc_t ri = s[i] - omega * t[i];
+        const mps_acc ri = s[i] - omega * t[i];
         r[i] = ri;
         r0r = r0[i] * ri;
         rr = ri * ri;
@@ -247,7 +230,7 @@ void bicgUpdate(const int n, __global const acc_t* scalars, __global const acc_t
 }
 
 /* The scalars from the two sums (a, b) of an operation. */
-inline void updateScalars(const acc_t a, const acc_t b, const int operation, __global acc_t* scalars)
+inline void updateScalars(const mps_acc a, const mps_acc b, const int operation, __global mps_acc* scalars)
 {
     switch (operation) {
     case OP_RESIDUAL:
@@ -290,10 +273,10 @@ inline void updateScalars(const acc_t a, const acc_t b, const int operation, __g
 /* CPU devices: one work-item adds the per-item partials and updates the
  * scalars (a barrier tree would cost more passes over the work-group than
  * the sum). Four sums in turn, so that the additions do not wait on each other. */
-inline void reduceSerially(const int groups, __global const acc_t* partial, const int operation,
-                           __global acc_t* scalars)
+inline void reduceSerially(const int groups, __global const mps_acc* partial, const int operation,
+                           __global mps_acc* scalars)
 {
-    acc_t a4[4] = {0, 0, 0, 0}, b4[4] = {0, 0, 0, 0};
+    mps_acc a4[4] = {0, 0, 0, 0}, b4[4] = {0, 0, 0, 0};
     int g = 0;
     for (; g + 4 <= groups; g += 4)
         for (int k = 0; k < 4; ++k) {
@@ -307,28 +290,28 @@ inline void reduceSerially(const int groups, __global const acc_t* partial, cons
     updateScalars((a4[0] + a4[1]) + (a4[2] + a4[3]), (b4[0] + b4[1]) + (b4[2] + b4[3]), operation, scalars);
 }
 
-/* The kernels below run on one work-item: each is a reduction and the
+/* The functions below run on one work-item: each is a reduction and the
  * vector updates that wait for it, in one launch, since a launch on a CPU
  * device costs more than these loops over a few thousand rows. With them an
  * iteration is two launches for CG, four for BiCGSTAB. The sums over rows
  * go to four accumulators in turn, so that the additions do not wait on
  * each other. */
-__kernel void reduceScalars(const int groups, __global const acc_t* partial, const int operation,
-                            __global acc_t* scalars)
+__kernel void reduceScalars(const int groups, __global const mps_acc* partial, const int operation,
+                            __global mps_acc* scalars)
 {
     if (get_global_id(0) == 0) reduceSerially(groups, partial, operation, scalars);
 }
 
 /* BiCGSTAB: alpha, then s = r - alpha v, z = M^-1 s. */
-__kernel void bicgAlphaHalfStep(const int n, const int groups, __global const acc_t* partial,
-                                __global acc_t* scalars, __global const acc_t* r, __global const acc_t* v,
-                                __global const acc_t* inverseDiagonal, __global acc_t* s, __global acc_t* z)
+__kernel void bicgAlphaHalfStep(const int n, const int groups, __global const mps_acc* partial,
+                                __global mps_acc* scalars, __global const mps_acc* r, __global const mps_acc* v,
+                                __global const mps_acc* inverseDiagonal, __global mps_acc* s, __global mps_acc* z)
 {
     if (get_global_id(0) != 0) return;
     reduceSerially(groups, partial, OP_BICG_ALPHA, scalars);
-    const acc_t alpha = scalars[S_ALPHA];
+    const mps_acc alpha = scalars[S_ALPHA];
     for (int i = 0; i < n; ++i) {
-        const acc_t si = r[i] - alpha * v[i];
+        const mps_acc si = r[i] - alpha * v[i];
         s[i] = si;
         z[i] = inverseDiagonal[i] * si;
     }
@@ -336,63 +319,63 @@ __kernel void bicgAlphaHalfStep(const int n, const int groups, __global const ac
 
 /* BiCGSTAB: omega; x += alpha y + omega z, r = s - omega t; rho and beta from
  * r0.r and r.r; then the next direction p = r + beta (p - omega v), y' = M^-1 p. */
-__kernel void bicgUpdateDirection(const int n, const int groups, __global const acc_t* partial,
-                                  __global acc_t* scalars, __global const acc_t* y, __global const acc_t* z,
-                                  __global const acc_t* s, __global const acc_t* t, __global const acc_t* r0,
-                                  __global const acc_t* v, __global const acc_t* inverseDiagonal,
-                                  __global acc_t* x, __global acc_t* r, __global acc_t* p, __global acc_t* yNext)
+__kernel void bicgUpdateDirection(const int n, const int groups, __global const mps_acc* partial,
+                                  __global mps_acc* scalars, __global const mps_acc* y, __global const mps_acc* z,
+                                  __global const mps_acc* s, __global const mps_acc* t, __global const mps_acc* r0,
+                                  __global const mps_acc* v, __global const mps_acc* inverseDiagonal,
+                                  __global mps_acc* x, __global mps_acc* r, __global mps_acc* p, __global mps_acc* yNext)
 {
     if (get_global_id(0) != 0) return;
     reduceSerially(groups, partial, OP_BICG_OMEGA, scalars);
-    const acc_t alpha = scalars[S_ALPHA], omega = scalars[S_OMEGA];
-    acc_t r0r[4] = {0, 0, 0, 0}, rr[4] = {0, 0, 0, 0};
+    const mps_acc alpha = scalars[S_ALPHA], omega = scalars[S_OMEGA];
+    mps_acc r0r[4] = {0, 0, 0, 0}, rr[4] = {0, 0, 0, 0};
     for (int i = 0; i < n; ++i) {
         x[i] += alpha * y[i] + omega * z[i];
-        const acc_t ri = s[i] - omega * t[i];
+        const mps_acc ri = s[i] - omega * t[i];
         r[i] = ri;
         r0r[i & 3] += r0[i] * ri;
         rr[i & 3] += ri * ri;
     }
     updateScalars((r0r[0] + r0r[1]) + (r0r[2] + r0r[3]), (rr[0] + rr[1]) + (rr[2] + rr[3]), OP_BICG_RHO, scalars);
-    const acc_t beta = scalars[S_BETA];
+    const mps_acc beta = scalars[S_BETA];
     for (int i = 0; i < n; ++i) {
-        const acc_t pi = r[i] + beta * (p[i] - omega * v[i]);
+        const mps_acc pi = r[i] + beta * (p[i] - omega * v[i]);
         p[i] = pi;
         yNext[i] = inverseDiagonal[i] * pi;
     }
 }
 
 /* CG: alpha; x += alpha p, r -= alpha q, z = M^-1 r; beta from r.z; p = z + beta p. */
-__kernel void cgUpdateDirection(const int n, const int groups, __global const acc_t* partial,
-                                __global acc_t* scalars, __global const acc_t* q,
-                                __global const acc_t* inverseDiagonal, __global acc_t* x, __global acc_t* r,
-                                __global acc_t* z, __global acc_t* p)
+__kernel void cgUpdateDirection(const int n, const int groups, __global const mps_acc* partial,
+                                __global mps_acc* scalars, __global const mps_acc* q,
+                                __global const mps_acc* inverseDiagonal, __global mps_acc* x, __global mps_acc* r,
+                                __global mps_acc* z, __global mps_acc* p)
 {
     if (get_global_id(0) != 0) return;
     reduceSerially(groups, partial, OP_CG_ALPHA, scalars);
-    const acc_t alpha = scalars[S_ALPHA];
-    acc_t rz[4] = {0, 0, 0, 0}, rr[4] = {0, 0, 0, 0};
+    const mps_acc alpha = scalars[S_ALPHA];
+    mps_acc rz[4] = {0, 0, 0, 0}, rr[4] = {0, 0, 0, 0};
     for (int i = 0; i < n; ++i) {
         x[i] += alpha * p[i];
-        const acc_t ri = r[i] - alpha * q[i];
+        const mps_acc ri = r[i] - alpha * q[i];
         r[i] = ri;
-        const acc_t zi = inverseDiagonal[i] * ri;
+        const mps_acc zi = inverseDiagonal[i] * ri;
         z[i] = zi;
         rz[i & 3] += ri * zi;
         rr[i & 3] += ri * ri;
     }
     updateScalars((rz[0] + rz[1]) + (rz[2] + rz[3]), (rr[0] + rr[1]) + (rr[2] + rr[3]), OP_CG_BETA, scalars);
-    const acc_t beta = scalars[S_BETA];
+    const mps_acc beta = scalars[S_BETA];
     for (int i = 0; i < n; ++i) p[i] = z[i] + beta * p[i];
 }
 #else
 /* One work-group: adds the partial sums of `groups` work-groups and updates the scalars. */
 __kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1)))
-void reduceScalars(const int groups, __global const acc_t* partial, const int operation, __global acc_t* scalars)
+void reduceScalars(const int groups, __global const mps_acc* partial, const int operation, __global mps_acc* scalars)
 {
-    __local acc_t sa[WORK_GROUP], sb[WORK_GROUP];
+    __local mps_acc sa[WORK_GROUP], sb[WORK_GROUP];
     const int lid = get_local_id(0);
-    acc_t a = 0, b = 0;
+    mps_acc a = 0, b = 0;
     for (int g = lid; g < groups; g += WORK_GROUP) {
         a += partial[2 * g];
         b += partial[2 * g + 1];
@@ -403,13 +386,13 @@ void reduceScalars(const int groups, __global const acc_t* partial, const int op
 #endif
 
 /* The particle array (REAL) to the solver's precision and back. */
-__kernel void toSolver(const int n, __global const REAL* from, __global acc_t* to)
+__kernel void toSolver(const int n, __global const REAL* from, __global mps_acc* to)
 {
     const int i = get_global_id(0);
     if (i < n) to[i] = from[i];
 }
 
-__kernel void fromSolver(const int n, __global const acc_t* from, __global REAL* to)
+__kernel void fromSolver(const int n, __global const mps_acc* from, __global REAL* to)
 {
     const int i = get_global_id(0);
     if (i < n) to[i] = (REAL)from[i];
@@ -417,8 +400,8 @@ __kernel void fromSolver(const int n, __global const acc_t* from, __global REAL*
 
 /* BiCGSTAB: takes back the last x += alpha y + omega z, for the iteration
  * the host runs past convergence while it waits for the residual. */
-__kernel void bicgUndo(const int n, __global const acc_t* scalars, __global const acc_t* y,
-                       __global const acc_t* z, __global acc_t* x)
+__kernel void bicgUndo(const int n, __global const mps_acc* scalars, __global const mps_acc* y,
+                       __global const mps_acc* z, __global mps_acc* x)
 {
     const int i = get_global_id(0);
     if (i < n) x[i] -= scalars[S_ALPHA] * y[i] + scalars[S_OMEGA] * z[i];

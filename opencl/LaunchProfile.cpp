@@ -1,4 +1,4 @@
-#include "KernelProfile.hpp"
+#include "LaunchProfile.hpp"
 
 #include <cstdio>
 #include <cstdlib>
@@ -6,17 +6,20 @@
 
 namespace mps {
 
-bool KernelProfile::requested() {
-    const char* value = std::getenv("CLMPS_PROFILE_KERNELS");
-    return value != nullptr && std::strcmp(value, "0") != 0;
+bool LaunchProfile::requested() {
+    for (const char* name : {"CLMPS_PROFILE_LAUNCHES", "CLMPS_PROFILE_KERNELS"}) {
+        const char* value = std::getenv(name);
+        if (value != nullptr && std::strcmp(value, "0") != 0) return true;
+    }
+    return false;
 }
 
-void KernelProfile::add(const char* kernel, const cl::Event& launch, cl::CommandQueue& queue) {
-    pending_.emplace_back(kernel, launch);
+void LaunchProfile::add(const char* function, const cl::Event& launch, cl::CommandQueue& queue) {
+    pending_.emplace_back(function, launch);
     if (pending_.size() >= 4096) collect(queue);  // events hold device resources: don't keep too many
 }
 
-void KernelProfile::collect(cl::CommandQueue& queue) {
+void LaunchProfile::collect(cl::CommandQueue& queue) {
     queue.finish();
     for (auto& [name, event] : pending_) {
         const cl_ulong start = event.getProfilingInfo<CL_PROFILING_COMMAND_START>();
@@ -30,16 +33,16 @@ void KernelProfile::collect(cl::CommandQueue& queue) {
     pending_.clear();
 }
 
-void KernelProfile::print(std::ostream& out) const {
+void LaunchProfile::print(std::ostream& out) const {
     double busy = 0, idle = 0;
     for (const auto& [name, t] : totals_) {
         busy += t.seconds;
         idle += t.idleBefore;
     }
     char line[160];
-    out << "Kernel profile (CLMPS_PROFILE_KERNELS): device time per kernel, and the device's idle time\n"
+    out << "Launch profile (CLMPS_PROFILE_LAUNCHES): device time per function, and the device's idle time\n"
            "before its launches (launch latency, host round trips, and the host's own work between steps)\n";
-    std::snprintf(line, sizeof line, "    %-24s %10s %9s %10s %12s\n", "kernel", "launches", "s", "us each",
+    std::snprintf(line, sizeof line, "    %-24s %10s %9s %10s %12s\n", "function", "launches", "s", "us each",
                   "idle before");
     out << line;
     for (const auto& [name, t] : totals_) {

@@ -1,8 +1,9 @@
 #pragma once
-// Device time per kernel, from OpenCL profiling events, for performance work
-// (tests/benchmarks/RESULTS.md). Switched on by the environment variable
-// CLMPS_PROFILE_KERNELS=1: every launch then keeps its event, and the table
-// goes to stderr when the program ends. Besides each kernel's own time it
+// Device time per launched function of the program, from OpenCL profiling
+// events, for performance work (tests/benchmarks/RESULTS.md). Switched on by
+// the environment variable CLMPS_PROFILE_LAUNCHES=1 (CLMPS_PROFILE_KERNELS,
+// its earlier name, too): every launch then keeps its event, and the table
+// goes to stderr when the process ends. Besides each function's own time it
 // counts the device's idle time before each launch (start minus the end of
 // the launch before), which is where launch latency and host round trips show.
 
@@ -11,15 +12,15 @@
 #include <string>
 #include <vector>
 
-#include "ClWrapper.hpp"
+#include "ClBindings.hpp"
 
 namespace mps {
 
-class KernelProfile {
+class LaunchProfile {
 public:
-    static bool requested();  // CLMPS_PROFILE_KERNELS is set and not "0"
+    static bool requested();  // CLMPS_PROFILE_LAUNCHES (or CLMPS_PROFILE_KERNELS) is set and not "0"
 
-    void add(const char* kernel, const cl::Event& launch, cl::CommandQueue& queue);
+    void add(const char* function, const cl::Event& launch, cl::CommandQueue& queue);
     // Waits for the queue and adds up the events kept so far.
     void collect(cl::CommandQueue& queue);
     void print(std::ostream& out) const;

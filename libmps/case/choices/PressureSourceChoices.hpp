@@ -1,0 +1,25 @@
+#pragma once
+// `pressureSource` of system/mpsSchemes: the right-hand side of the pressure
+// equation (formulas/PressureSource.h).
+
+#include "case/choices/ChoiceTable.hpp"
+#include "formulas/PressureSource.h"
+
+namespace mps {
+
+enum class PressureSourceType : int { Density = MPS_SOURCE_DENSITY, Mixed = MPS_SOURCE_MIXED };
+
+inline const ChoiceTable<PressureSourceType>& pressureSourceChoices() {
+    static const ChoiceTable<PressureSourceType> table{
+        "pressureSource",
+        "PRESSURE_SOURCE",
+        {{"gamma", &SchemeSettings::gamma, 0, 1}},
+        {
+            {"density", PressureSourceType::Density, "MPS_SOURCE_DENSITY", {}, "Koshizuka & Oka 1996"},
+            {"mixed", PressureSourceType::Mixed, "MPS_SOURCE_MIXED", {"gamma"},
+             "Tanaka & Masunaga 2010, Lee et al. 2011"},
+        }};
+    return table;
+}
+
+}  // namespace mps

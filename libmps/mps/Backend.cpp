@@ -1,0 +1,38 @@
+#include "Backend.hpp"
+
+namespace mps {
+
+// One step of the semi-implicit scheme (Koshizuka & Oka 1996; the seed
+// paper's Fig. 1), on whichever backend: the stages in order, each timed
+// under the phase name the log and the benchmarks report.
+StepReport Backend::advance(double dt, const std::vector<MotionState>& motions) {
+    const MpsModel& m = constants_.model;
+    StepReport report;
+    const auto phase = [this](const char* name, auto&& stage) {
+        PhaseTimers::Scope scope(phases_, name);
+        stage();
+        finishStage();
+    };
+    phase("neighbour search", [&] { findNeighbours(); });
+    phase("explicit step", [&] { predict(dt, motions); });
+    if (m.collision) phase("collision", [&] { collide(dt); });
+    phase("neighbour search", [&] { findNeighbours(); });
+    phase("number density, surface", [&] { numberDensityAndSurface(); });
+    phase("PPE assembly", [&] {
+        pressureSource(dt);
+        assemblePressureEquation();
+    });
+    phase("PPE solve", [&] {
+        report.pressure = solvePressure();
+        if (m.clampNegativePressure) clampNegativePressure();
+    });
+    phase("correction", [&] {
+        correctByPressure(dt);
+        const StepReport check = checkParticles();
+        report.maxFluidSpeed = check.maxFluidSpeed;
+        report.badParticle = check.badParticle;
+    });
+    return report;
+}
+
+}  // namespace mps

@@ -1,0 +1,101 @@
+#pragma once
+// The particle state on the device: structure-of-arrays buffers in the
+// sorted order of the last neighbour search, a second set that stages write
+// into (swapped in after), and a third that keeps the last good state. The
+// host copy is taken only at write times (download), by id.
+
+#include <vector>
+
+#include "DeviceCellList.hpp"
+#include "DeviceProgram.hpp"
+#include "particles/Particles.hpp"
+
+namespace mps {
+
+// Per-particle arrays.
+enum RealArray { X, Y, Z, U, V, W, P, N_STAR, HOME_X, HOME_Y, HOME_Z, REAL_ARRAYS };
+enum IntArray { TYPE, ID, MOTION, SURFACE, INT_ARRAYS };
+
+template <class Real>
+class DeviceParticles {
+public:
+    // Uploads `s`; `motion`: the case moves walls, so the home positions and motion indices are kept sorted too.
+    DeviceParticles(DeviceProgram& program, const Particles& s, bool motion)
+        : count(s.size()), typeById(s.type), program_(program), motion_(motion) {
+        const std::vector<double>* reals[REAL_ARRAYS] = {&s.x, &s.y, &s.z, &s.u, &s.v, &s.w, &s.p, nullptr,
+                                                         &s.homeX, &s.homeY, &s.homeZ};
+        for (int a = 0; a < REAL_ARRAYS; ++a) {
+            real[a] = program.buffer<Real>(count);
+            next[a] = program.buffer<Real>(count);
+            good_[a] = program.buffer<Real>(count);
+            if (reals[a]) program.write(real[a], std::vector<Real>(reals[a]->begin(), reals[a]->end()));
+        }
+        const std::vector<std::int32_t> zeros(count, 0);
+        const std::vector<std::int32_t>* ints[INT_ARRAYS] = {&s.type, &s.id, &s.motion, &zeros};
+        for (int a = 0; a < INT_ARRAYS; ++a) {
+            integer[a] = program.buffer<cl_int>(count);
+            nextInt_[a] = program.buffer<cl_int>(count);
+            goodInt_[a] = program.buffer<cl_int>(count);
+            program.write(integer[a], std::vector<cl_int>(ints[a]->begin(), ints[a]->end()));
+        }
+    }
+
+    // Position, velocity, pressure, n (as n* / n0) and surface, by id.
+    void download(Particles& s, double n0) {
+        const std::vector<cl_int> id = program_.read<cl_int>(integer[ID], count);
+        std::vector<double>* fields[] = {&s.x, &s.y, &s.z, &s.u, &s.v, &s.w, &s.p, &s.n};
+        for (int a = X; a <= N_STAR; ++a) {
+            const std::vector<Real> values = program_.read<Real>(real[a], count);
+            fields[a]->assign(count, 0.0);
+            const double scale = a == N_STAR ? 1 / n0 : 1;
+            for (std::size_t i = 0; i < count; ++i) (*fields[a])[id[i]] = values[i] * scale;
+        }
+        const std::vector<cl_int> surface = program_.read<cl_int>(integer[SURFACE], count);
+        s.surface.assign(count, 0);
+        for (std::size_t i = 0; i < count; ++i) s.surface[id[i]] = surface[i];
+    }
+
+    // Sorts by cell at the current positions and reorders every array.
+    void sortByCell(DeviceCellList<Real>& cells) {
+        const cl_int n = static_cast<cl_int>(count);
+        cells.sort(real[X], real[Y], real[Z], integer[ID]);
+        for (int a = 0; a < REAL_ARRAYS; ++a) {
+            if (a >= HOME_X && !motion_) continue;
+            program_.run("gatherReal", count, n, cells.order, real[a], next[a]);
+            std::swap(real[a], next[a]);
+        }
+        for (int a = 0; a < INT_ARRAYS; ++a) {
+            if (a == MOTION && !motion_) continue;
+            program_.run("gatherInt", count, n, cells.order, integer[a], nextInt_[a]);
+            std::swap(integer[a], nextInt_[a]);
+        }
+    }
+
+    // Takes the positions and velocities a stage wrote to `next`.
+    void takeNextMotion() {
+        for (int a = X; a <= W; ++a) std::swap(real[a], next[a]);
+    }
+
+    void keep() { copy(real, integer, good_, goodInt_); }
+    void restore() { copy(good_, goodInt_, real, integer); }
+
+    const std::size_t count;
+    const std::vector<std::int32_t> typeById;  // fixed for the run
+    cl::Buffer real[REAL_ARRAYS], next[REAL_ARRAYS], integer[INT_ARRAYS];
+
+private:
+    void copy(cl::Buffer (&fromReal)[REAL_ARRAYS], cl::Buffer (&fromInt)[INT_ARRAYS],
+              cl::Buffer (&toReal)[REAL_ARRAYS], cl::Buffer (&toInt)[INT_ARRAYS]) {
+        if (count == 0) return;
+        for (int a = 0; a < REAL_ARRAYS; ++a)
+            program_.queue.enqueueCopyBuffer(fromReal[a], toReal[a], 0, 0, count * sizeof(Real));
+        for (int a = 0; a < INT_ARRAYS; ++a)
+            program_.queue.enqueueCopyBuffer(fromInt[a], toInt[a], 0, 0, count * sizeof(cl_int));
+    }
+
+    DeviceProgram& program_;
+    bool motion_;
+    cl::Buffer good_[REAL_ARRAYS], nextInt_[INT_ARRAYS], goodInt_[INT_ARRAYS];
+};
+
+}  // namespace mps

@@ -1,0 +1,119 @@
+#pragma once
+// The pressure equation on the device (ppe.cl, mps.cl's pressureSource): the
+// source of every particle, then the CSR rows by row counts, a scan and a
+// fill, then the rows cut off from every surface particle. The matrix
+// buffers grow as the run needs and are kept.
+
+#include <algorithm>
+#include <vector>
+
+#include "DeviceParticles.hpp"
+#include "DevicePressureSolver.hpp"
+#include "DeviceScan.hpp"
+#include "formulas/Laplacian.h"
+#include "formulas/PressureGradient.h"
+#include "formulas/PressureSource.h"
+#include "mps/PressureSystem.hpp"
+#include "mps/StepConstants.hpp"
+
+namespace mps {
+
+template <class Real>
+class DevicePressureEquation {
+public:
+    DevicePressureEquation(DeviceProgram& program, std::size_t count) : program_(program), count_(count) {
+        source_ = program.buffer<Real>(count);
+        rhs = program.buffer<Real>(count);
+        for (cl::Buffer* b : {&diagonalAt_, &equationRow_, &reached_}) *b = program.buffer<cl_int>(count);
+        rowCount_ = program.buffer<cl_int>(count + 1);
+        program.fill(rowCount_, cl_int(0), count + 1);
+        csr.rowStart = program.buffer<cl_int>(count + 1);
+        csr.diagonalAt = diagonalAt_;
+        flag_ = program.buffer<cl_int>(1);
+    }
+
+    void source(const StepConstants& k, const DeviceParticles<Real>& s, const GridArgs<Real>& grid, double dt) {
+        const MpsModel& m = k.model;
+        program_.run("pressureSource", count_, n(), s.real[X], s.real[Y], s.real[Z], s.real[U], s.real[V],
+                     s.real[W], s.integer[TYPE], grid, s.real[N_STAR], real(m.n0NumberDensity),
+                     real(mps_density_source_factor(m.rho, dt)), real(mps_divergence_source_factor(m.gamma, m.rho, dt)),
+                     real(m.gamma), real(m.reGradient), real(mps_gradient_scale(k.dimensions, m.n0Gradient)),
+                     source_);
+    }
+
+    // The rows from the source of source(); reads back the number of entries.
+    void assemble(const StepConstants& k, const DeviceParticles<Real>& s, const GridArgs<Real>& grid) {
+        const MpsModel& m = k.model;
+        program_.run("rowCounts", count_, n(), s.real[X], s.real[Y], s.real[Z], s.integer[TYPE], s.integer[SURFACE],
+                     grid, real(m.reLaplacian), rowCount_);
+        rowScan_.exclusive(program_, rowCount_, csr.rowStart, count_ + 1);
+        cl_int total = 0;
+        program_.queue.enqueueReadBuffer(csr.rowStart, CL_TRUE, count_ * sizeof(cl_int), sizeof(cl_int), &total);
+        entries = static_cast<std::size_t>(total);
+        if (entries > capacity_) {  // grows by a quarter, so it settles quickly
+            capacity_ = entries + entries / 4;
+            csr.column = program_.buffer<cl_int>(capacity_);
+            csr.value = program_.buffer<Real>(capacity_);
+        }
+        program_.run("fillRows", count_, n(), s.real[X], s.real[Y], s.real[Z], s.integer[TYPE], s.integer[SURFACE],
+                     grid, real(m.reLaplacian),
+                     real(mps_laplacian_coefficient(k.dimensions, m.n0Laplacian, m.lambda)), source_,
+                     csr.rowStart, csr.column, csr.value, diagonalAt_, rhs, equationRow_);
+        // Rows cut off from the surface: spread the reach until it stops growing (checked every 4 sweeps).
+        program_.run("seedReached", count_, n(), csr.rowStart, csr.value, diagonalAt_, equationRow_, reached_);
+        for (cl_int changed = 1; changed;) {
+            program_.fill(flag_, cl_int(0), 1);
+            for (int sweep = 0; sweep < 4; ++sweep)
+                program_.run("spreadReached", count_, n(), csr.rowStart, csr.column, reached_, flag_);
+            changed = program_.read<cl_int>(flag_, 1)[0];
+        }
+        program_.fill(flag_, cl_int(0), 1);
+        program_.run("doubleUnreached", count_, n(), reached_, diagonalAt_, csr.value, flag_);
+    }
+
+    // The system as the cpu reference has it: rows and columns by id, columns ascending.
+    PressureSystem download(const DeviceParticles<Real>& s) {
+        PressureSystem sys;
+        const std::vector<cl_int> id = program_.read<cl_int>(s.integer[ID], count_);
+        const std::vector<cl_int> rowStart = program_.read<cl_int>(csr.rowStart, count_ + 1);
+        const std::vector<cl_int> column = program_.read<cl_int>(csr.column, rowStart.back());
+        const std::vector<Real> value = program_.read<Real>(csr.value, rowStart.back());
+        const std::vector<Real> b = program_.read<Real>(rhs, count_);
+        const std::vector<cl_int> equation = program_.read<cl_int>(equationRow_, count_);
+        std::vector<std::size_t> rowOf(count_);
+        for (std::size_t i = 0; i < count_; ++i) rowOf[id[i]] = i;
+        sys.rowStart.push_back(0);
+        sys.rhs.resize(count_);
+        sys.inEquation.resize(count_);
+        std::vector<std::pair<int, double>> row;
+        for (std::size_t r = 0; r < count_; ++r) {
+            const std::size_t i = rowOf[r];
+            row.clear();
+            for (int e = rowStart[i]; e < rowStart[i + 1]; ++e) row.emplace_back(id[column[e]], value[e]);
+            std::sort(row.begin(), row.end());
+            for (const auto& [j, a] : row) {
+                sys.column.push_back(j);
+                sys.value.push_back(a);
+            }
+            sys.rowStart.push_back(static_cast<int>(sys.column.size()));
+            sys.rhs[r] = b[i];
+            sys.inEquation[r] = equation[i];
+        }
+        return sys;
+    }
+
+    DeviceCsr csr;
+    cl::Buffer rhs;
+    std::size_t entries = 0;  // nonzeros of the last assembly
+
+private:
+    static Real real(double v) { return static_cast<Real>(v); }
+    cl_int n() const { return static_cast<cl_int>(count_); }
+
+    DeviceProgram& program_;
+    std::size_t count_, capacity_ = 0;
+    DeviceScan rowScan_;
+    cl::Buffer source_, rowCount_, diagonalAt_, equationRow_, reached_, flag_;
+};
+
+}  // namespace mps

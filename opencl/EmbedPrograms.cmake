@@ -1,0 +1,17 @@
+# Writes OUT, a C++ file holding each of FILES ("name>path" entries joined by
+# "|") as a raw string, found by its name.
+string(REPLACE "|" ";" FILES "${FILES}")
+set(body "#include \"ProgramSources.hpp\"\n#include <map>\n#include <stdexcept>\nnamespace mps {\n")
+string(APPEND body "const std::string& programSource(const std::string& name) {\n")
+string(APPEND body "    static const std::map<std::string, std::string> sources = {\n")
+foreach(entry IN LISTS FILES)
+  string(REPLACE ">" ";" pair "${entry}")
+  list(GET pair 0 name)
+  list(GET pair 1 path)
+  file(READ "${path}" text)
+  string(APPEND body "        {\"${name}\", R\"clmps(${text})clmps\"},\n")
+endforeach()
+string(APPEND body "    };\n    auto it = sources.find(name);\n")
+string(APPEND body "    if (it == sources.end()) throw std::runtime_error(\"no embedded program source '\" + name + \"'\");\n")
+string(APPEND body "    return it->second;\n}\n}  // namespace mps\n")
+file(WRITE "${OUT}" "${body}")

@@ -1,0 +1,203 @@
+/* The MPS models on the sorted particle arrays, one work-item per particle:
+ * each program walks the neighbours and calls the formulas of
+ * libmps/formulas, as the cpu reference's loops do. Structure comes from
+ * defines: the features HAS_VISCOSITY, HAS_MOTION, HAS_COLLISION, and per
+ * model family the id of its choice (KERNEL, SURFACE_DETECTION,
+ * PRESSURE_SOURCE, PRESSURE_GRADIENT: a constant the compiler folds, so a
+ * case runs only the code of its choices); numbers are arguments. */
+
+/* The explicit step (formulas/Viscosity.h, Kinematics.h): fluid
+ * u* = u + dt (nu lap u + g), r* = r + dt u*; walls and dummies to their
+ * prescribed motion. Reads the start-of-step arrays, writes the *Next ones. */
+__kernel void explicitStep(const int count,
+                           __global const REAL* x, __global const REAL* y, __global const REAL* z,
+                           __global const REAL* u, __global const REAL* v, __global const REAL* w,
+                           __global const int* type,
+#ifdef HAS_MOTION
+                           __global const int* motion,
+                           __global const REAL* homeX, __global const REAL* homeY, __global const REAL* homeZ,
+                           __global const REAL* motionState, /* per motion: offset xyz, velocity xyz */
+#endif
+                           GRID_PARAMS, const REAL dt, const REAL gx, const REAL gy, const REAL gz,
+                           const REAL viscosity, /* mps_viscosity_coefficient */
+                           const REAL reLaplacian,
+                           __global REAL* xNext, __global REAL* yNext, __global REAL* zNext,
+                           __global REAL* uNext, __global REAL* vNext, __global REAL* wNext)
+{
+    const int i = get_global_id(0);
+    if (i >= count) return;
+    REAL xi = x[i], yi = y[i], zi = z[i], ui = u[i], vi = v[i], wi = w[i];
+    if (type[i] == MPS_FLUID) {
+        mps_acc lap[3] = {0, 0, 0};
+#ifdef HAS_VISCOSITY
+        const REAL re2 = reLaplacian * reLaplacian;
+        FOR_EACH_NEIGHBOUR(xi, yi, zi, j)
+            if (j == i) continue;
+            const REAL dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
+            const REAL r2 = dx * dx + dy * dy + dz * dz;
+            if (r2 >= re2) continue;
+            mps_viscosity_add(lap, KERNEL, reLaplacian, r2, u[j] - ui, v[j] - vi, w[j] - wi);
+        END_EACH_NEIGHBOUR
+#endif
+        mps_predict(&xi, &ui, dt, mps_viscous_acceleration(viscosity, lap[0]), gx);
+        mps_predict(&yi, &vi, dt, mps_viscous_acceleration(viscosity, lap[1]), gy);
+        mps_predict(&zi, &wi, dt, mps_viscous_acceleration(viscosity, lap[2]), gz);
+    }
+#ifdef HAS_MOTION
+    else if (motion[i] >= 0) {
+        __global const REAL* m = motionState + 6 * motion[i];
+        xi = homeX[i] + m[0];
+        yi = homeY[i] + m[1];
+        zi = homeZ[i] + m[2];
+        ui = m[3];
+        vi = m[4];
+        wi = m[5];
+    }
+#endif
+    xNext[i] = xi; yNext[i] = yi; zNext[i] = zi;
+    uNext[i] = ui; vNext[i] = vi; wNext[i] = wi;
+}
+
+#ifdef HAS_COLLISION
+/* Collision (formulas/Collision.h): the velocity change of each fluid
+ * particle from the velocities before any collision; applyVelocityChange
+ * adds it. */
+__kernel void collide(const int count,
+                      __global const REAL* x, __global const REAL* y, __global const REAL* z,
+                      __global const REAL* u, __global const REAL* v, __global const REAL* w,
+                      __global const int* type, GRID_PARAMS,
+                      const REAL distance, const REAL massShare, /* mps_collision_mass_share */
+                      __global REAL* du, __global REAL* dv, __global REAL* dw)
+{
+    const int i = get_global_id(0);
+    if (i >= count) return;
+    REAL change[3] = {0, 0, 0};
+    if (type[i] == MPS_FLUID) {
+        const REAL xi = x[i], yi = y[i], zi = z[i], d2 = distance * distance;
+        FOR_EACH_NEIGHBOUR(xi, yi, zi, j)
+            if (j == i) continue;
+            const REAL ex = x[j] - xi, ey = y[j] - yi, ez = z[j] - zi;
+            const REAL r2 = ex * ex + ey * ey + ez * ez;
+            if (r2 > d2) continue;
+            mps_collision_add(change, massShare, r2, ex, ey, ez, u[i] - u[j], v[i] - v[j], w[i] - w[j]);
+        END_EACH_NEIGHBOUR
+    }
+    du[i] = change[0];
+    dv[i] = change[1];
+    dw[i] = change[2];
+}
+
+__kernel void applyVelocityChange(const int count, const REAL dt,
+                                  __global const REAL* du, __global const REAL* dv, __global const REAL* dw,
+                                  __global REAL* x, __global REAL* y, __global REAL* z,
+                                  __global REAL* u, __global REAL* v, __global REAL* w)
+{
+    const int i = get_global_id(0);
+    if (i >= count) return;
+    REAL xi = x[i], yi = y[i], zi = z[i], ui = u[i], vi = v[i], wi = w[i];
+    mps_change_velocity(&xi, &ui, dt, du[i]);
+    mps_change_velocity(&yi, &vi, dt, dv[i]);
+    mps_change_velocity(&zi, &wi, dt, dw[i]);
+    x[i] = xi; y[i] = yi; z[i] = zi;
+    u[i] = ui; v[i] = vi; w[i] = wi;
+}
+#endif
+
+/* Number density n* and the surface flag (formulas/SurfaceDetection.h). */
+__kernel void numberDensity(const int count, __global const REAL* x, __global const REAL* y,
+                            __global const REAL* z, __global const int* type, GRID_PARAMS,
+                            const REAL re, const REAL n0, const REAL beta,
+                            const REAL asymmetryThreshold, /* mps_asymmetry_threshold */
+                            __global REAL* nStar, __global int* surface)
+{
+    const int i = get_global_id(0);
+    if (i >= count) return;
+    const REAL xi = x[i], yi = y[i], zi = z[i], re2 = re * re;
+    mps_density_sum sum = {0, {0, 0, 0}};
+    FOR_EACH_NEIGHBOUR(xi, yi, zi, j)
+        if (j == i) continue;
+        const REAL dx = xi - x[j], dy = yi - y[j], dz = zi - z[j];
+        const REAL r2 = dx * dx + dy * dy + dz * dz;
+        if (r2 >= re2) continue;
+        mps_density_add(&sum, KERNEL, re, r2, dx, dy, dz);
+    END_EACH_NEIGHBOUR
+    nStar[i] = (REAL)sum.n;
+    surface[i] = mps_on_surface(SURFACE_DETECTION, type[i], sum, DIM, n0, beta, asymmetryThreshold) ? 1 : 0;
+}
+
+/* Source of the pressure equation (formulas/PressureSource.h). */
+__kernel void pressureSource(const int count, __global const REAL* x, __global const REAL* y,
+                             __global const REAL* z, __global const REAL* u, __global const REAL* v,
+                             __global const REAL* w, __global const int* type, GRID_PARAMS,
+                             __global const REAL* nStar, const REAL n0,
+                             const REAL densityFactor,    /* mps_density_source_factor */
+                             const REAL divergenceFactor, /* mps_divergence_source_factor */
+                             const REAL gamma, const REAL reGradient,
+                             const REAL gradientScale, /* mps_gradient_scale */
+                             __global REAL* source)
+{
+    const int i = get_global_id(0);
+    if (i >= count) return;
+    mps_acc sum = 0;
+    if (mps_source_needs_divergence(PRESSURE_SOURCE, type[i])) {
+        const REAL xi = x[i], yi = y[i], zi = z[i], ui = u[i], vi = v[i], wi = w[i];
+        const REAL re2 = reGradient * reGradient;
+        FOR_EACH_NEIGHBOUR(xi, yi, zi, j)
+            if (j == i) continue;
+            const REAL dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
+            const REAL r2 = dx * dx + dy * dy + dz * dz;
+            if (r2 >= re2) continue;
+            mps_divergence_add(&sum, KERNEL, reGradient, r2, dx, dy, dz, u[j] - ui, v[j] - vi, w[j] - wi);
+        END_EACH_NEIGHBOUR
+    }
+    source[i] = mps_pressure_source(PRESSURE_SOURCE, type[i], nStar[i], n0, densityFactor, divergenceFactor, gamma,
+                                    mps_velocity_divergence(gradientScale, sum));
+}
+
+__kernel void clampNegative(const int count, __global REAL* p)
+{
+    const int i = get_global_id(0);
+    if (i < count && p[i] < 0) p[i] = 0;
+}
+
+/* Pressure-gradient correction (formulas/PressureGradient.h): writes the
+ * corrected positions and velocities to the *Next arrays. */
+__kernel void correctByPressure(const int count,
+                                __global const REAL* x, __global const REAL* y, __global const REAL* z,
+                                __global const REAL* u, __global const REAL* v, __global const REAL* w,
+                                __global const REAL* p, __global const int* type, GRID_PARAMS,
+                                const REAL reGradient, const REAL gradientScale, /* mps_gradient_scale */
+                                const REAL rho, const REAL dt,
+                                __global REAL* xNext, __global REAL* yNext, __global REAL* zNext,
+                                __global REAL* uNext, __global REAL* vNext, __global REAL* wNext)
+{
+    const int i = get_global_id(0);
+    if (i >= count) return;
+    REAL xi = x[i], yi = y[i], zi = z[i], ui = u[i], vi = v[i], wi = w[i];
+    if (type[i] == MPS_FLUID) {
+        const REAL re2 = reGradient * reGradient;
+        REAL reference = mps_gradient_reference(PRESSURE_GRADIENT, p[i]);
+        if (mps_gradient_uses_minimum(PRESSURE_GRADIENT)) {
+            FOR_EACH_NEIGHBOUR(xi, yi, zi, j)
+                if (j == i || !mps_has_pressure(type[j])) continue;
+                const REAL dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
+                if (dx * dx + dy * dy + dz * dz < re2) mps_lower_reference(&reference, p[j]);
+            END_EACH_NEIGHBOUR
+        }
+        mps_acc sum[3] = {0, 0, 0};
+        FOR_EACH_NEIGHBOUR(xi, yi, zi, j)
+            if (j == i || !mps_has_pressure(type[j])) continue;
+            const REAL dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
+            const REAL r2 = dx * dx + dy * dy + dz * dz;
+            if (r2 >= re2) continue;
+            mps_gradient_add(sum, KERNEL, reGradient, r2, dx, dy, dz, p[j], reference);
+        END_EACH_NEIGHBOUR
+        REAL gradient[3];
+        for (int a = 0; a < 3; ++a) gradient[a] = mps_pressure_gradient(gradientScale, sum[a]);
+        mps_change_velocity(&xi, &ui, dt, mps_velocity_correction(dt, rho, gradient[0]));
+        mps_change_velocity(&yi, &vi, dt, mps_velocity_correction(dt, rho, gradient[1]));
+        mps_change_velocity(&zi, &wi, dt, mps_velocity_correction(dt, rho, gradient[2]));
+    }
+    xNext[i] = xi; yNext[i] = yi; zNext[i] = zi;
+    uNext[i] = ui; vNext[i] = vi; wNext[i] = wi;
+}
