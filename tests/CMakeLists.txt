@@ -26,7 +26,8 @@ mps_test(unit_tests unit
   unit/MpsOperatorsTest.cpp
   unit/PressureEquationTest.cpp
   unit/ConservationTest.cpp
-  unit/ArgumentsTest.cpp)
+  unit/ArgumentsTest.cpp
+  unit/ChoiceTableTest.cpp)
 
 mps_test(io_tests io
   io/VtuTest.cpp
@@ -39,7 +40,7 @@ if(MPS_WITH_VTK)
 endif()
 
 if(MPS_WITH_OPENCL)
-  mps_test(opencl_tests opencl opencl/OpenClBackendTest.cpp)
+  mps_test(opencl_tests opencl opencl/OpenClBackendTest.cpp opencl/DeviceStageTest.cpp)
   target_link_libraries(opencl_tests PRIVATE mps_opencl)
 endif()
 
