@@ -44,6 +44,17 @@ if(MPS_WITH_OPENCL)
   target_link_libraries(opencl_tests PRIVATE mps_opencl)
 endif()
 
+# The layers of the source tree: no include from a lower layer to a higher
+# one (cli/IncludeLayers.cmake), and the check finds one in a fixture.
+add_test(NAME layers.includesRunDownward
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/IncludeLayers.cmake)
+add_test(NAME layers.anUpwardIncludeIsFound
+         COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/cli/layerViolation
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/IncludeLayers.cmake)
+set_tests_properties(layers.includesRunDownward layers.anUpwardIncludeIsFound PROPERTIES LABELS unit)
+set_tests_properties(layers.anUpwardIncludeIsFound PROPERTIES
+                     PASS_REGULAR_EXPRESSION "libmps/io/Writer.hpp includes libmps/mps/Model.hpp: a higher layer")
+
 # Every tutorial, briefly, on the default device (OpenFOAM-style Alltest).
 set(damBreak3D_END 0.0002)  # 583k particles: two steps
 foreach(tutorial damBreak2D hydrostaticTank2D damBreak3D)

@@ -1,0 +1,2 @@
+// Fixture for IncludeLayers.cmake: io includes mps, a higher layer.
+#include "mps/Model.hpp"
