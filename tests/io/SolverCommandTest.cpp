@@ -82,7 +82,13 @@ TEST(SolverCommand, UnknownDeviceIsAnErrorBeforeAnyOutput) {
     auto dir = mps::test::writeCase("cli-unknown-device", mps::test::smallCase2D());
     Result r = solver("-case " + dir.string() + " -backend opencl -device 99");
     EXPECT_EQ(r.status, 1);
+#ifdef MPS_WITH_OPENCL
     EXPECT_NE(r.output.find("Error: unknown OpenCL device 99; valid: 0"), std::string::npos) << r.output;
+#else
+    EXPECT_NE(r.output.find("Error: this mpsSolver is built without OpenCL (MPS_WITH_OPENCL=OFF); valid backend: cpu"),
+              std::string::npos)
+        << r.output;
+#endif
     expectNothingWritten(dir);
 }
 
