@@ -16,11 +16,11 @@ namespace mps {
 
 template <class Real>
 class DeviceCellList {
-public:
+  public:
     // `radius`: the largest neighbour radius; cells are radius / reach wide,
     // `reach` the CELL_REACH the programs were built with (ProgramOptions.hpp).
-    DeviceCellList(DeviceProgram& program, std::size_t count, const Vector3& domainMin, const Vector3& domainMax,
-                   double radius, int reach, int dimensions)
+    DeviceCellList(DeviceProgram& program, std::size_t count, const Vector3& domainMin,
+                   const Vector3& domainMax, double radius, int reach, int dimensions)
         : program_(program), count_(count) {
         const double cellSize = radius / reach;
         cellCount_ = 1;
@@ -32,12 +32,19 @@ public:
             cellCount_ *= static_cast<std::size_t>(cells[a]);
         }
         if (cellCount_ >= (1u << 31) - 1)
-            throw std::runtime_error("the simulation domain spans " + std::to_string(cellCount_) + " cells of " +
-                                     std::to_string(cellSize) +
-                                     " m, too many for the OpenCL cell list: give system/particleDict a smaller "
-                                     "'domain'");
-        grid = {static_cast<Real>(domainMin[0]), static_cast<Real>(domainMin[1]), static_cast<Real>(domainMin[2]),
-                static_cast<Real>(cellSize), cells[0], cells[1], cells[2], program.buffer<cl_int>(cellCount_ + 1)};
+            throw std::runtime_error(
+                "the simulation domain spans " + std::to_string(cellCount_) + " cells of " +
+                std::to_string(cellSize) +
+                " m, too many for the OpenCL cell list: give system/particleDict a smaller "
+                "'domain'");
+        grid = {static_cast<Real>(domainMin[0]),
+                static_cast<Real>(domainMin[1]),
+                static_cast<Real>(domainMin[2]),
+                static_cast<Real>(cellSize),
+                cells[0],
+                cells[1],
+                cells[2],
+                program.buffer<cl_int>(cellCount_ + 1)};
         order = program.buffer<cl_int>(count);
         key_ = program.buffer<cl_int>(count);
         perCell_ = program.buffer<cl_int>(cellCount_ + 1);
@@ -53,7 +60,8 @@ public:
                      grid.nz, key_, perCell_);
         scan_.exclusive(program_, perCell_, grid.cellStart, cellCount_ + 1);
         program_.run("scatterToCells", count_, n, key_, grid.cellStart, fill_, order);
-        program_.run("sortWithinCells", cellCount_, static_cast<cl_int>(cellCount_), grid.cellStart, id, order);
+        program_.run("sortWithinCells", cellCount_, static_cast<cl_int>(cellCount_), grid.cellStart, id,
+                     order);
     }
 
     std::size_t cellCount() const { return cellCount_; }
@@ -61,7 +69,7 @@ public:
     GridArgs<Real> grid;
     cl::Buffer order;
 
-private:
+  private:
     DeviceProgram& program_;
     std::size_t count_, cellCount_;
     DeviceScan scan_;

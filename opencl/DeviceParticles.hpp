@@ -18,12 +18,13 @@ enum IntArray { TYPE, ID, MOTION, SURFACE, INT_ARRAYS };
 
 template <class Real>
 class DeviceParticles {
-public:
-    // Uploads `s`; `motion`: the case moves walls, so the home positions and motion indices are kept sorted too.
+  public:
+    // Uploads `s`; `motion`: the case moves walls, so the home positions and motion indices are kept sorted
+    // too.
     DeviceParticles(DeviceProgram& program, const Particles& s, bool motion)
         : count(s.size()), typeById(s.type), program_(program), motion_(motion) {
-        const std::vector<double>* reals[REAL_ARRAYS] = {&s.x, &s.y, &s.z, &s.u, &s.v, &s.w, &s.p, nullptr,
-                                                         &s.homeX, &s.homeY, &s.homeZ};
+        const std::vector<double>* reals[REAL_ARRAYS] = {&s.x, &s.y,    &s.z,     &s.u,     &s.v,    &s.w,
+                                                         &s.p, nullptr, &s.homeX, &s.homeY, &s.homeZ};
         for (int a = 0; a < REAL_ARRAYS; ++a) {
             real[a] = program.buffer<Real>(count);
             next[a] = program.buffer<Real>(count);
@@ -83,7 +84,7 @@ public:
     const std::vector<std::int32_t> typeById;  // fixed for the run
     cl::Buffer real[REAL_ARRAYS], next[REAL_ARRAYS], integer[INT_ARRAYS];
 
-private:
+  private:
     void copy(cl::Buffer (&fromReal)[REAL_ARRAYS], cl::Buffer (&fromInt)[INT_ARRAYS],
               cl::Buffer (&toReal)[REAL_ARRAYS], cl::Buffer (&toInt)[INT_ARRAYS]) {
         if (count == 0) return;

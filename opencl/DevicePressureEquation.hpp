@@ -20,7 +20,7 @@ namespace mps {
 
 template <class Real>
 class DevicePressureEquation {
-public:
+  public:
     DevicePressureEquation(DeviceProgram& program, std::size_t count) : program_(program), count_(count) {
         source_ = program.buffer<Real>(count);
         rhs = program.buffer<Real>(count);
@@ -32,35 +32,38 @@ public:
         flag_ = program.buffer<cl_int>(1);
     }
 
-    void source(const StepConstants& k, const DeviceParticles<Real>& s, const GridArgs<Real>& grid, double dt) {
+    void source(const StepConstants& k, const DeviceParticles<Real>& s, const GridArgs<Real>& grid,
+                double dt) {
         const MpsModel& m = k.model;
         program_.run("pressureSource", count_, n(), s.real[X], s.real[Y], s.real[Z], s.real[U], s.real[V],
                      s.real[W], s.integer[TYPE], grid, s.real[N_STAR], real(m.n0NumberDensity),
-                     real(mps_density_source_factor(m.rho, dt)), real(mps_divergence_source_factor(m.gamma, m.rho, dt)),
-                     real(m.gamma), real(m.reGradient), real(mps_gradient_scale(k.dimensions, m.n0Gradient)),
-                     source_);
+                     real(mps_density_source_factor(m.rho, dt)),
+                     real(mps_divergence_source_factor(m.gamma, m.rho, dt)), real(m.gamma),
+                     real(m.reGradient), real(mps_gradient_scale(k.dimensions, m.n0Gradient)), source_);
     }
 
     // The rows from the source of source(); reads back the number of entries.
     void assemble(const StepConstants& k, const DeviceParticles<Real>& s, const GridArgs<Real>& grid) {
         const MpsModel& m = k.model;
-        program_.run("rowCounts", count_, n(), s.real[X], s.real[Y], s.real[Z], s.integer[TYPE], s.integer[SURFACE],
-                     grid, real(m.reLaplacian), rowCount_);
+        program_.run("rowCounts", count_, n(), s.real[X], s.real[Y], s.real[Z], s.integer[TYPE],
+                     s.integer[SURFACE], grid, real(m.reLaplacian), rowCount_);
         rowScan_.exclusive(program_, rowCount_, csr.rowStart, count_ + 1);
         cl_int total = 0;
-        program_.queue.enqueueReadBuffer(csr.rowStart, CL_TRUE, count_ * sizeof(cl_int), sizeof(cl_int), &total);
+        program_.queue.enqueueReadBuffer(csr.rowStart, CL_TRUE, count_ * sizeof(cl_int), sizeof(cl_int),
+                                         &total);
         entries = static_cast<std::size_t>(total);
         if (entries > capacity_) {  // grows by a quarter, so it settles quickly
             capacity_ = entries + entries / 4;
             csr.column = program_.buffer<cl_int>(capacity_);
             csr.value = program_.buffer<Real>(capacity_);
         }
-        program_.run("fillRows", count_, n(), s.real[X], s.real[Y], s.real[Z], s.integer[TYPE], s.integer[SURFACE],
-                     grid, real(m.reLaplacian),
+        program_.run("fillRows", count_, n(), s.real[X], s.real[Y], s.real[Z], s.integer[TYPE],
+                     s.integer[SURFACE], grid, real(m.reLaplacian),
                      real(mps_laplacian_coefficient(k.dimensions, m.n0Laplacian, m.lambda)), source_,
                      csr.rowStart, csr.column, csr.value, diagonalAt_, rhs, equationRow_);
         // Rows cut off from the surface: spread the reach until it stops growing (checked every 4 sweeps).
-        program_.run("seedReached", count_, n(), csr.rowStart, csr.value, diagonalAt_, equationRow_, reached_);
+        program_.run("seedReached", count_, n(), csr.rowStart, csr.value, diagonalAt_, equationRow_,
+                     reached_);
         for (cl_int changed = 1; changed;) {
             program_.fill(flag_, cl_int(0), 1);
             for (int sweep = 0; sweep < 4; ++sweep)
@@ -106,7 +109,7 @@ public:
     cl::Buffer rhs;
     std::size_t entries = 0;  // nonzeros of the last assembly
 
-private:
+  private:
     static Real real(double v) { return static_cast<Real>(v); }
     cl_int n() const { return static_cast<cl_int>(count_); }
 

@@ -25,12 +25,15 @@ struct DeviceCsr {
 
 template <class Real, class Acc>
 class DevicePressureSolver {
-public:
+  public:
     DevicePressureSolver(DeviceProgram& program, const PressureSolverSettings& settings, std::size_t n)
-        : program_(program), settings_(settings), n_(n),
+        : program_(program),
+          settings_(settings),
+          n_(n),
           groups_(program.partialPerItem ? program.groupsFor(n) * program.workGroup : program.groupsFor(n)),
           fused_(program.partialPerItem) {
-        for (cl::Buffer* b : {&x_, &b_, &r_, &r0_, &p_, &q_, &s_, &t_, &y_[0], &y_[1], &z_, &inverseDiagonal_})
+        for (cl::Buffer* b :
+             {&x_, &b_, &r_, &r0_, &p_, &q_, &s_, &t_, &y_[0], &y_[1], &z_, &inverseDiagonal_})
             *b = program.buffer<Acc>(n);
         partial_ = program.buffer<Acc>(2 * groups_);
         scalars_ = program.buffer<Acc>(S_COUNT);
@@ -46,7 +49,7 @@ public:
         return report;
     }
 
-private:
+  private:
     PressureSolveReport iterate(const DeviceCsr& A, const cl::Buffer& b, cl::Buffer& x) {
         PressureSolveReport report;
         report.solved = true;
@@ -70,7 +73,8 @@ private:
             program_.run("copyVector", n_, n, r_, r0_);
             program_.fill(p_, Acc(0), n_);
             program_.fill(q_, Acc(0), n_);  // v
-            program_.run("bicgDirection", n_, n, scalars_, r_, q_, inverseDiagonal_, p_, y_[0]);  // beta = 0: p = r
+            program_.run("bicgDirection", n_, n, scalars_, r_, q_, inverseDiagonal_, p_,
+                         y_[0]);  // beta = 0: p = r
         }
         for (int it = 1; it <= settings_.maxIter; ++it) {
             // BiCGSTAB's y alternates between two buffers: the direction for
@@ -87,8 +91,8 @@ private:
             // the device never waits for the host, at the cost of one iteration
             // past convergence.
             const int slot = it % 2;
-            program_.queue.enqueueReadBuffer(scalars_, CL_FALSE, S_RR * sizeof(Acc), sizeof(Acc), &residual_[slot],
-                                             nullptr, &read_[slot]);
+            program_.queue.enqueueReadBuffer(scalars_, CL_FALSE, S_RR * sizeof(Acc), sizeof(Acc),
+                                             &residual_[slot], nullptr, &read_[slot]);
             if (it > 1) {
                 read_[1 - slot].wait();
                 if (!(static_cast<double>(residual_[1 - slot]) > stop)) {  // converged, or not finite
@@ -127,7 +131,8 @@ private:
         const cl_int n = static_cast<cl_int>(n_), groups = static_cast<cl_int>(groups_);
         multiply(A, y, q_, r0_);
         if (fused_)
-            program_.run("bicgAlphaHalfStep", 1, n, groups, partial_, scalars_, r_, q_, inverseDiagonal_, s_, z_);
+            program_.run("bicgAlphaHalfStep", 1, n, groups, partial_, scalars_, r_, q_, inverseDiagonal_, s_,
+                         z_);
         else {
             reduce(OP_BICG_ALPHA);
             program_.run("bicgHalfStep", n_, n, scalars_, r_, q_, inverseDiagonal_, s_, z_);
@@ -151,12 +156,14 @@ private:
 
     // out = A in; partials a.out and out.out.
     void multiply(const DeviceCsr& A, const cl::Buffer& in, cl::Buffer& out, const cl::Buffer& a) {
-        program_.run("multiply", n_, static_cast<cl_int>(n_), A.rowStart, A.column, A.value, in, out, a, partial_);
+        program_.run("multiply", n_, static_cast<cl_int>(n_), A.rowStart, A.column, A.value, in, out, a,
+                     partial_);
     }
 
     // r = b - A x; returns |r| / |b| and starts the scalars.
     double trueResidual(const DeviceCsr& A, const cl::Buffer& b, const cl::Buffer& x) {
-        program_.run("residual", n_, static_cast<cl_int>(n_), A.rowStart, A.column, A.value, x, b, r_, partial_);
+        program_.run("residual", n_, static_cast<cl_int>(n_), A.rowStart, A.column, A.value, x, b, r_,
+                     partial_);
         reduce(OP_RESIDUAL);
         const std::vector<Acc> s = program_.read<Acc>(scalars_, S_COUNT);
         bb_ = static_cast<double>(s[S_BB]);

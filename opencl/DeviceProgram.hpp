@@ -26,9 +26,9 @@ struct GridArgs {
 };
 
 class DeviceProgram {
-public:
-    DeviceProgram(const cl::Device& device, const std::vector<std::string>& sources, const std::string& options,
-                  std::size_t workGroup);
+  public:
+    DeviceProgram(const cl::Device& device, const std::vector<std::string>& sources,
+                  const std::string& options, std::size_t workGroup);
     ~DeviceProgram();  // prints the launch profile, where one was asked for
     DeviceProgram(const DeviceProgram&) = delete;
     DeviceProgram& operator=(const DeviceProgram&) = delete;
@@ -39,7 +39,8 @@ public:
         setArgs(k, 0, args...);
         const std::size_t groups = std::max<std::size_t>(1, (items + workGroup - 1) / workGroup);
         if (!profile_) {
-            queue.enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(groups * workGroup), cl::NDRange(workGroup));
+            queue.enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(groups * workGroup),
+                                       cl::NDRange(workGroup));
             return;
         }
         cl::Event launch;
@@ -55,7 +56,8 @@ public:
     }
     template <class T>
     void write(cl::Buffer& to, const std::vector<T>& values) {
-        if (!values.empty()) queue.enqueueWriteBuffer(to, CL_TRUE, 0, values.size() * sizeof(T), values.data());
+        if (!values.empty())
+            queue.enqueueWriteBuffer(to, CL_TRUE, 0, values.size() * sizeof(T), values.data());
     }
     template <class T>
     std::vector<T> read(const cl::Buffer& from, std::size_t count) {
@@ -68,7 +70,9 @@ public:
         if (count > 0) queue.enqueueFillBuffer(b, value, 0, count * sizeof(T));
     }
 
-    std::size_t groupsFor(std::size_t items) const { return std::max<std::size_t>(1, (items + workGroup - 1) / workGroup); }
+    std::size_t groupsFor(std::size_t items) const {
+        return std::max<std::size_t>(1, (items + workGroup - 1) / workGroup);
+    }
 
     cl::Device device;
     cl::Context context;
@@ -78,7 +82,7 @@ public:
     bool partialPerItem;      // built with PARTIAL_PER_ITEM, the layout for CPU devices (ProgramOptions.cpp)
     double buildSeconds = 0;  // 0 where the program was already built in this process
 
-private:
+  private:
     cl::Kernel& functionNamed(const char* name);
     template <class T>
     static cl_uint setArg(cl::Kernel& k, cl_uint index, const T& value) {

@@ -13,10 +13,11 @@ namespace mps {
 
 template <class Real>
 class DeviceSampler {
-public:
+  public:
     explicit DeviceSampler(DeviceProgram& program) : program_(program) {}
 
-    std::vector<std::vector<ParticleSample>> gather(const DeviceParticles<Real>& s, const SampleQuery& query) {
+    std::vector<std::vector<ParticleSample>> gather(const DeviceParticles<Real>& s,
+                                                    const SampleQuery& query) {
         const std::size_t points = query.points.size();
         std::vector<std::vector<ParticleSample>> found(points);
         if (s.count == 0 || points == 0) return found;
@@ -39,10 +40,12 @@ public:
             program_.fill(slotCount_, cl_int(0), points);
             program_.run("gatherNear", s.count, static_cast<cl_int>(s.count), s.real[X], s.real[Y], s.real[Z],
                          s.real[P], s.integer[ID], static_cast<cl_int>(points), slotPoint_,
-                         static_cast<Real>(query.radius * query.radius), static_cast<cl_int>(query.horizontal ? 1 : 0),
-                         static_cast<cl_int>(slotCapacity_), slotCount_, slotIndex_, slotData_);
+                         static_cast<Real>(query.radius * query.radius),
+                         static_cast<cl_int>(query.horizontal ? 1 : 0), static_cast<cl_int>(slotCapacity_),
+                         slotCount_, slotIndex_, slotData_);
             counts = program_.read<cl_int>(slotCount_, points);
-            const std::size_t most = static_cast<std::size_t>(*std::max_element(counts.begin(), counts.end()));
+            const std::size_t most =
+                static_cast<std::size_t>(*std::max_element(counts.begin(), counts.end()));
             if (most <= slotCapacity_) break;
             slotCapacity_ = 2 * most;  // too many for the slots: grow them and gather again
             slotIndex_ = cl::Buffer();
@@ -63,7 +66,7 @@ public:
         return found;
     }
 
-private:
+  private:
     DeviceProgram& program_;
     // the points, and per point how many were found, which, and their x y z p
     cl::Buffer slotPoint_, slotCount_, slotIndex_, slotData_;

@@ -10,7 +10,7 @@ void DeviceScan::exclusive(DeviceProgram& program, const cl::Buffer& in, cl::Buf
     const std::size_t blocks = program.groupsFor(n);
     std::size_t depth = 0;
     // Levels of block sums, allocated once for the largest n seen.
-    for (std::size_t m = n; ; m = program.groupsFor(m), ++depth) {
+    for (std::size_t m = n;; m = program.groupsFor(m), ++depth) {
         if (levels_.size() <= depth) levels_.emplace_back();
         Level& level = levels_[depth];
         const std::size_t sums = program.groupsFor(m);

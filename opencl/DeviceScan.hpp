@@ -10,11 +10,11 @@
 namespace mps {
 
 class DeviceScan {
-public:
+  public:
     // out[i] = in[0] + ... + in[i - 1] for i < n.
     void exclusive(DeviceProgram& program, const cl::Buffer& in, cl::Buffer& out, std::size_t n);
 
-private:
+  private:
     struct Level {
         std::size_t capacity = 0;
         cl::Buffer sums, scanned;

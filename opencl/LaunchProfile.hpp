@@ -17,7 +17,7 @@
 namespace mps {
 
 class LaunchProfile {
-public:
+  public:
     static bool requested();  // CLMPS_PROFILE_LAUNCHES (or CLMPS_PROFILE_KERNELS) is set and not "0"
 
     void add(const char* function, const cl::Event& launch, cl::CommandQueue& queue);
@@ -25,7 +25,7 @@ public:
     void collect(cl::CommandQueue& queue);
     void print(std::ostream& out) const;
 
-private:
+  private:
     struct Totals {
         double seconds = 0, idleBefore = 0;
         long launches = 0;

@@ -9,6 +9,8 @@
 // residual once per solver iteration (without waiting for it). The whole
 // state comes back only at write times, probes only near their points.
 
+#include "OpenClBackend.hpp"
+
 #include <algorithm>
 #include <climits>
 #include <optional>
@@ -20,7 +22,6 @@
 #include "DevicePressureSolver.hpp"
 #include "DeviceProgram.hpp"
 #include "DeviceSampler.hpp"
-#include "OpenClBackend.hpp"
 #include "OpenClDevices.hpp"
 #include "ProgramOptions.hpp"
 #include "formulas/Collision.h"
@@ -34,22 +35,26 @@ namespace {
 
 template <class Real, class Acc>
 class OpenClBackend : public Backend {
-public:
+  public:
     OpenClBackend(const DeviceChoice& choice, const StepConstants& constants, const ProgramFeatures& features,
                   std::ostream& log)
         : Backend(constants),
           features_(features),
           rowLanes_(rowLanesFor(choice.device, constants.dimensions)),
           program_(choice.device, programFiles(isAccDouble),
-                   buildOptions(constants, features, isDouble, isAccDouble, workGroupFor(choice.device), rowLanes_),
+                   buildOptions(constants, features, isDouble, isAccDouble, workGroupFor(choice.device),
+                                rowLanes_),
                    workGroupFor(choice.device)),
           sampler_(program_) {
         if (constants.model.spacing <= 0) throw std::logic_error("the OpenCL backend needs an MPS model");
         log << "Kernel build: " << program_.buildSeconds << " s ("
-            << buildOptions(constants, features, isDouble, isAccDouble, program_.workGroup, rowLanes_) << ")\n";
+            << buildOptions(constants, features, isDouble, isAccDouble, program_.workGroup, rowLanes_)
+            << ")\n";
         description_ = "OpenCL: " + deviceName(choice.device) + " (" +
                        choice.platform.getInfo<CL_PLATFORM_NAME>().c_str() + "), " +
-                       (isDouble ? "double" : isAccDouble ? "single (sums in double)" : "single");
+                       (isDouble      ? "double"
+                        : isAccDouble ? "single (sums in double)"
+                                      : "single");
     }
 
     std::string description() const override { return description_; }
@@ -58,12 +63,13 @@ public:
         const StepConstants& k = constants();
         count_ = s.size();
         particles_.emplace(program_, s, features_.motion);
-        cells_.emplace(program_, count_, k.domainMin, k.domainMax, k.model.largestRadius(), cellReachFor(rowLanes_),
-                       k.dimensions);
+        cells_.emplace(program_, count_, k.domainMin, k.domainMax, k.model.largestRadius(),
+                       cellReachFor(rowLanes_), k.dimensions);
         for (cl::Buffer& b : du_) b = program_.buffer<Real>(count_);
         equation_.emplace(program_, count_);
         // checkStep's results: one per work-group, or one per work-item on CPU devices (check.cl).
-        groups_ = program_.partialPerItem ? program_.groupsFor(count_) * program_.workGroup : program_.groupsFor(count_);
+        groups_ = program_.partialPerItem ? program_.groupsFor(count_) * program_.workGroup
+                                          : program_.groupsFor(count_);
         groupSpeed_ = program_.buffer<Real>(groups_);
         groupBad_ = program_.buffer<cl_int>(groups_);
         solver_.emplace(program_, k.model.solver, count_);
@@ -104,10 +110,10 @@ public:
     void correctByPressure(double dt) override;
     StepReport checkParticles() override;
 
-protected:
+  protected:
     void finishStage() override { program_.queue.finish(); }
 
-private:
+  private:
     static constexpr bool isDouble = sizeof(Real) == sizeof(double);
     static constexpr bool isAccDouble = sizeof(Acc) == sizeof(double);
 
@@ -140,22 +146,22 @@ void OpenClBackend<Real, Acc>::predict(double dt, const std::vector<MotionState>
     if (features_.motion) {
         motionHost_.clear();
         for (const auto& ms : motions)
-            for (double value : {ms.offset[0], ms.offset[1], ms.offset[2], ms.velocity[0], ms.velocity[1],
-                                 ms.velocity[2]})
+            for (double value :
+                 {ms.offset[0], ms.offset[1], ms.offset[2], ms.velocity[0], ms.velocity[1], ms.velocity[2]})
                 motionHost_.push_back(real(value));
         if (motionState_.get() == nullptr) motionState_ = program_.buffer<Real>(motionHost_.size());
         program_.queue.enqueueWriteBuffer(motionState_, CL_FALSE, 0, motionHost_.size() * sizeof(Real),
                                           motionHost_.data());
-        program_.run("explicitStep", count_, n(), s.real[X], s.real[Y], s.real[Z], s.real[U], s.real[V], s.real[W],
-                     s.integer[TYPE], s.integer[MOTION], s.real[HOME_X], s.real[HOME_Y], s.real[HOME_Z],
-                     motionState_, cells_->grid, real(dt), real(k.gravity[0]), real(k.gravity[1]),
-                     real(k.gravity[2]), viscosity, real(m.reLaplacian), s.next[X], s.next[Y], s.next[Z], s.next[U],
-                     s.next[V], s.next[W]);
+        program_.run("explicitStep", count_, n(), s.real[X], s.real[Y], s.real[Z], s.real[U], s.real[V],
+                     s.real[W], s.integer[TYPE], s.integer[MOTION], s.real[HOME_X], s.real[HOME_Y],
+                     s.real[HOME_Z], motionState_, cells_->grid, real(dt), real(k.gravity[0]),
+                     real(k.gravity[1]), real(k.gravity[2]), viscosity, real(m.reLaplacian), s.next[X],
+                     s.next[Y], s.next[Z], s.next[U], s.next[V], s.next[W]);
     } else {
-        program_.run("explicitStep", count_, n(), s.real[X], s.real[Y], s.real[Z], s.real[U], s.real[V], s.real[W],
-                     s.integer[TYPE], cells_->grid, real(dt), real(k.gravity[0]), real(k.gravity[1]),
-                     real(k.gravity[2]), viscosity, real(m.reLaplacian), s.next[X], s.next[Y], s.next[Z], s.next[U],
-                     s.next[V], s.next[W]);
+        program_.run("explicitStep", count_, n(), s.real[X], s.real[Y], s.real[Z], s.real[U], s.real[V],
+                     s.real[W], s.integer[TYPE], cells_->grid, real(dt), real(k.gravity[0]),
+                     real(k.gravity[1]), real(k.gravity[2]), viscosity, real(m.reLaplacian), s.next[X],
+                     s.next[Y], s.next[Z], s.next[U], s.next[V], s.next[W]);
     }
     s.takeNextMotion();
 }
@@ -191,8 +197,8 @@ void OpenClBackend<Real, Acc>::correctByPressure(double dt) {
     DeviceParticles<Real>& s = *particles_;
     program_.run("correctByPressure", count_, n(), s.real[X], s.real[Y], s.real[Z], s.real[U], s.real[V],
                  s.real[W], s.real[P], s.integer[TYPE], cells_->grid, real(m.reGradient),
-                 real(mps_gradient_scale(k.dimensions, m.n0Gradient)), real(m.rho), real(dt), s.next[X], s.next[Y],
-                 s.next[Z], s.next[U], s.next[V], s.next[W]);
+                 real(mps_gradient_scale(k.dimensions, m.n0Gradient)), real(m.rho), real(dt), s.next[X],
+                 s.next[Y], s.next[Z], s.next[U], s.next[V], s.next[W]);
     s.takeNextMotion();
 }
 
@@ -203,8 +209,9 @@ StepReport OpenClBackend<Real, Acc>::checkParticles() {
     const StepConstants& k = constants();
     DeviceParticles<Real>& s = *particles_;
     program_.run("checkStep", count_, n(), s.real[X], s.real[Y], s.real[Z], s.real[U], s.real[V], s.real[W],
-                 s.integer[TYPE], s.integer[ID], real(k.domainMin[0]), real(k.domainMin[1]), real(k.domainMin[2]),
-                 real(k.domainMax[0]), real(k.domainMax[1]), real(k.domainMax[2]), groupSpeed_, groupBad_);
+                 s.integer[TYPE], s.integer[ID], real(k.domainMin[0]), real(k.domainMin[1]),
+                 real(k.domainMin[2]), real(k.domainMax[0]), real(k.domainMax[1]), real(k.domainMax[2]),
+                 groupSpeed_, groupBad_);
     speeds_.resize(groups_);
     bads_.resize(groups_);
     program_.queue.enqueueReadBuffer(groupSpeed_, CL_FALSE, 0, groups_ * sizeof(Real), speeds_.data());
@@ -232,8 +239,8 @@ std::unique_ptr<Backend> makeOpenClBackend(const BackendSettings& settings, cons
         if (fp64) return std::make_unique<OpenClBackend<float, double>>(choice, constants, features, log);
         return std::make_unique<OpenClBackend<float, float>>(choice, constants, features, log);
     } catch (const cl::Error& e) {
-        throw std::runtime_error(std::string("OpenCL error in ") + e.what() + " (code " + std::to_string(e.err()) +
-                                 ")");
+        throw std::runtime_error(std::string("OpenCL error in ") + e.what() + " (code " +
+                                 std::to_string(e.err()) + ")");
     }
 }
 

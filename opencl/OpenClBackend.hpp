@@ -29,11 +29,13 @@ std::unique_ptr<Backend> makeOpenClBackend(const BackendSettings& settings, cons
 // For tests, one device stage alone: the ids of the particles within `radius`
 // of each particle by the device cell list (cells of the model's largest
 // radius over `cellReach`, 1 or 2 as on GPUs and CPU devices)...
-std::vector<std::vector<int>> openClNeighbours(const BackendSettings& settings, const StepConstants& constants,
-                                               const Particles& particles, double radius, int cellReach);
+std::vector<std::vector<int>> openClNeighbours(const BackendSettings& settings,
+                                               const StepConstants& constants, const Particles& particles,
+                                               double radius, int cellReach);
 // ... and the device CG/BiCGSTAB on a given system (`p`: guess in, solution out),
 // with `rowLanes` work-items per matrix row (0: the device's choice).
 PressureSolveReport openClSolve(const BackendSettings& settings, const PressureSolverSettings& solver,
-                                const PressureSystem& system, std::vector<double>& p, std::size_t rowLanes = 0);
+                                const PressureSystem& system, std::vector<double>& p,
+                                std::size_t rowLanes = 0);
 
 }  // namespace mps

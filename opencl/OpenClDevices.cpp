@@ -5,8 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "ProgramSources.hpp"
 #include "OpenClBackend.hpp"
+#include "ProgramSources.hpp"
 
 namespace mps {
 
@@ -18,7 +18,8 @@ std::string lower(std::string s) {
 }
 
 std::string trimmed(std::string s) {
-    while (!s.empty() && (s.back() == '\0' || std::isspace(static_cast<unsigned char>(s.back())))) s.pop_back();
+    while (!s.empty() && (s.back() == '\0' || std::isspace(static_cast<unsigned char>(s.back()))))
+        s.pop_back();
     return s;
 }
 
@@ -55,8 +56,9 @@ std::vector<DeviceChoice> openClDevices(const std::string& platformFilter) {
         } catch (const cl::Error&) {
             continue;  // a platform without devices
         }
-        const bool matches = lower(trimmed(platform.getInfo<CL_PLATFORM_NAME>())).find(lower(platformFilter)) !=
-                             std::string::npos;
+        const bool matches =
+            lower(trimmed(platform.getInfo<CL_PLATFORM_NAME>())).find(lower(platformFilter)) !=
+            std::string::npos;
         for (const auto& device : devices) {
             if (matches) choices.push_back({platform, device, index});
             ++index;
@@ -78,8 +80,8 @@ void listOpenClDevices(std::ostream& out) {
         for (const auto& d : devices)
             out << "    device " << index++ << ": " << deviceName(d) << " ["
                 << typeName(d.getInfo<CL_DEVICE_TYPE>()) << ", " << d.getInfo<CL_DEVICE_MAX_COMPUTE_UNITS>()
-                << " compute units, " << d.getInfo<CL_DEVICE_GLOBAL_MEM_SIZE>() / (1024 * 1024) << " MiB, fp64 "
-                << (supportsDouble(d) ? "yes" : "no") << "]\n";
+                << " compute units, " << d.getInfo<CL_DEVICE_GLOBAL_MEM_SIZE>() / (1024 * 1024)
+                << " MiB, fp64 " << (supportsDouble(d) ? "yes" : "no") << "]\n";
     }
     if (p == 0) out << "No OpenCL platform found (is an OpenCL ICD, e.g. pocl-opencl-icd, installed?)\n";
 }
@@ -87,16 +89,17 @@ void listOpenClDevices(std::ostream& out) {
 DeviceChoice chooseDevice(const BackendSettings& settings) {
     std::vector<DeviceChoice> choices = openClDevices(settings.platform);
     if (choices.empty())
-        throw std::runtime_error(settings.platform.empty()
-                                     ? "no OpenCL device found (is an OpenCL ICD, e.g. pocl-opencl-icd, installed?)"
-                                     : "no OpenCL device on a platform matching '" + settings.platform + "'");
+        throw std::runtime_error(
+            settings.platform.empty()
+                ? "no OpenCL device found (is an OpenCL ICD, e.g. pocl-opencl-icd, installed?)"
+                : "no OpenCL device on a platform matching '" + settings.platform + "'");
     if (settings.device >= 0) {
         for (const auto& c : choices)
             if (c.index == settings.device) return c;
         std::ostringstream valid;
         for (const auto& c : choices) valid << ' ' << c.index << " (" << deviceName(c.device) << ")";
-        throw std::runtime_error("unknown OpenCL device " + std::to_string(settings.device) + "; valid:" + valid.str() +
-                                 " (see mpsSolver -listDevices)");
+        throw std::runtime_error("unknown OpenCL device " + std::to_string(settings.device) +
+                                 "; valid:" + valid.str() + " (see mpsSolver -listDevices)");
     }
     for (cl_device_type wanted : {CL_DEVICE_TYPE_GPU, CL_DEVICE_TYPE_ACCELERATOR})
         for (const auto& c : choices)

@@ -26,8 +26,9 @@ std::string buildOptions(const StepConstants& k, const ProgramFeatures& f, bool 
     if (f.motion) o << " -DHAS_MOTION";
     if (m.nu > 0) o << " -DHAS_VISCOSITY";
     if (m.collision) o << " -DHAS_COLLISION";
-    o << ' ' << kernelChoices().buildOption(m.kernel) << ' ' << surfaceDetectionChoices().buildOption(m.surface)
-      << ' ' << pressureSourceChoices().buildOption(m.source) << ' '
+    o << ' ' << kernelChoices().buildOption(m.kernel) << ' '
+      << surfaceDetectionChoices().buildOption(m.surface) << ' '
+      << pressureSourceChoices().buildOption(m.source) << ' '
       << pressureGradientChoices().buildOption(m.gradient);
     return o.str();
 }
@@ -35,9 +36,9 @@ std::string buildOptions(const StepConstants& k, const ProgramFeatures& f, bool 
 std::vector<std::string> programFiles(bool accDouble) {
     std::vector<std::string> files;
     if (accDouble) files.push_back("programs/fp64.cl");
-    for (const char* f : {"Real.h", "ParticleTypes.h", "Weight.h", "Laplacian.h", "Kinematics.h", "Viscosity.h",
-                          "Collision.h", "SurfaceDetection.h", "PressureSource.h", "PressureEquation.h",
-                          "PressureGradient.h", "StepCheck.h"})
+    for (const char* f : {"Real.h", "ParticleTypes.h", "Weight.h", "Laplacian.h", "Kinematics.h",
+                          "Viscosity.h", "Collision.h", "SurfaceDetection.h", "PressureSource.h",
+                          "PressureEquation.h", "PressureGradient.h", "StepCheck.h"})
         files.push_back(std::string("formulas/") + f);
     for (const char* f : {"SolverSlots.h", "grid.cl", "cells.cl", "scan.cl", "mps.cl", "ppe.cl", "linalg.cl",
                           "check.cl", "gather.cl"})

@@ -5,9 +5,9 @@
 #include "DeviceCellList.hpp"
 #include "DevicePressureSolver.hpp"
 #include "DeviceProgram.hpp"
-#include "ProgramOptions.hpp"
 #include "OpenClBackend.hpp"
 #include "OpenClDevices.hpp"
+#include "ProgramOptions.hpp"
 
 namespace mps {
 
@@ -33,7 +33,8 @@ std::vector<std::vector<int>> neighboursOnDevice(const DeviceChoice& choice, con
     DeviceCellList<Real> cells(program, n, k.domainMin, k.domainMax, k.model.largestRadius(),
                                cellReachFor(rowLanes), k.dimensions);
     cells.sort(xyz[0], xyz[1], xyz[2], id);
-    for (int a = 0; a < 3; ++a) program.run("gatherReal", n, static_cast<cl_int>(n), cells.order, xyz[a], sorted[a]);
+    for (int a = 0; a < 3; ++a)
+        program.run("gatherReal", n, static_cast<cl_int>(n), cells.order, xyz[a], sorted[a]);
     program.run("gatherInt", n, static_cast<cl_int>(n), cells.order, id, sortedId);
     for (cl_int capacity = 64;; capacity *= 2) {
         cl::Buffer found = program.buffer<cl_int>(n), ids = program.buffer<cl_int>(n * capacity);
@@ -43,7 +44,8 @@ std::vector<std::vector<int>> neighboursOnDevice(const DeviceChoice& choice, con
         if (*std::max_element(counts.begin(), counts.end()) > capacity) continue;
         const std::vector<cl_int> all = program.read<cl_int>(ids, n * capacity);
         std::vector<std::vector<int>> sets(n);
-        for (std::size_t i = 0; i < n; ++i) sets[i].assign(all.begin() + i * capacity, all.begin() + i * capacity + counts[i]);
+        for (std::size_t i = 0; i < n; ++i)
+            sets[i].assign(all.begin() + i * capacity, all.begin() + i * capacity + counts[i]);
         return sets;
     }
 }
@@ -80,8 +82,9 @@ PressureSolveReport solveOnDevice(const DeviceChoice& choice, const PressureSolv
 
 }  // namespace
 
-std::vector<std::vector<int>> openClNeighbours(const BackendSettings& settings, const StepConstants& constants,
-                                               const Particles& particles, double radius, int cellReach) {
+std::vector<std::vector<int>> openClNeighbours(const BackendSettings& settings,
+                                               const StepConstants& constants, const Particles& particles,
+                                               double radius, int cellReach) {
     const DeviceChoice choice = chooseDevice(settings);
     if (settings.precision == "double")
         return neighboursOnDevice<double, double>(choice, constants, particles, radius, cellReach);
@@ -91,7 +94,8 @@ std::vector<std::vector<int>> openClNeighbours(const BackendSettings& settings, 
 PressureSolveReport openClSolve(const BackendSettings& settings, const PressureSolverSettings& solver,
                                 const PressureSystem& system, std::vector<double>& p, std::size_t rowLanes) {
     const DeviceChoice choice = chooseDevice(settings);
-    if (settings.precision == "double") return solveOnDevice<double, double>(choice, solver, system, p, rowLanes);
+    if (settings.precision == "double")
+        return solveOnDevice<double, double>(choice, solver, system, p, rowLanes);
     return solveOnDevice<float, double>(choice, solver, system, p, rowLanes);
 }
 

@@ -20,11 +20,13 @@ int Case::motionIndex(const RegionSettings& region) const {
 }
 
 Case readCase(const std::filesystem::path& dir) {
-    if (!std::filesystem::is_directory(dir)) throw InputError("case folder '" + dir.string() + "' does not exist");
+    if (!std::filesystem::is_directory(dir))
+        throw InputError("case folder '" + dir.string() + "' does not exist");
     Case c;
     c.dir = dir;
     c.name = std::filesystem::absolute(dir).lexically_normal().filename().string();
-    if (c.name.empty()) c.name = std::filesystem::absolute(dir).lexically_normal().parent_path().filename().string();
+    if (c.name.empty())
+        c.name = std::filesystem::absolute(dir).lexically_normal().parent_path().filename().string();
 
     c.control = readControlDict(readRequired(dir, "system/controlDict"));
     c.schemes = readMpsSchemes(readRequired(dir, "system/mpsSchemes"));
@@ -39,10 +41,11 @@ Case readCase(const std::filesystem::path& dir) {
     for (const auto& m : c.motions) motionNames.push_back(m.name);
     for (const auto& region : c.particles.regions)
         if (!region.motion.empty() && c.motionIndex(region) < 0)
-            throw InputError(region.motionWhere,
-                             "unknown motion '" + region.motion + "' in region '" + region.name + "'; valid: " +
-                                 (motionNames.empty() ? std::string("(none: constant/dynamicMotionDict defines none)")
-                                                      : joinWords(motionNames)));
+            throw InputError(
+                region.motionWhere,
+                "unknown motion '" + region.motion + "' in region '" + region.name + "'; valid: " +
+                    (motionNames.empty() ? std::string("(none: constant/dynamicMotionDict defines none)")
+                                         : joinWords(motionNames)));
     return c;
 }
 

@@ -27,8 +27,8 @@ std::vector<Vector3> readLocations(const Dictionary& d, const std::string& key, 
     std::vector<Vector3> points;
     for (const auto& v : d.getVectorList(key)) {
         if (v.size() < minComponents || v.size() > 3)
-            throw InputError(d.lookup(key).where, "each of '" + key + "' needs " + std::to_string(minComponents) +
-                                                      " to 3 components");
+            throw InputError(d.lookup(key).where, "each of '" + key + "' needs " +
+                                                      std::to_string(minComponents) + " to 3 components");
         points.push_back({v[0], v.size() > 1 ? v[1] : 0.0, v.size() > 2 ? v[2] : 0.0});
     }
     if (points.empty()) throw InputError(d.lookup(key).where, "'" + key + "' lists no points");
@@ -36,7 +36,8 @@ std::vector<Vector3> readLocations(const Dictionary& d, const std::string& key, 
 }
 
 FunctionObjectSettings readFunction(const Entry& entry) {
-    if (!entry.isDict()) throw InputError(entry.where, "function object '" + entry.key + "' must be a dictionary");
+    if (!entry.isDict())
+        throw InputError(entry.where, "function object '" + entry.key + "' must be a dictionary");
     const Dictionary& d = *entry.dict;
     FunctionObjectSettings f;
     f.name = entry.key;
@@ -64,8 +65,8 @@ FunctionObjectSettings readFunction(const Entry& entry) {
 
 ControlSettings readControlDict(const Dictionary& d) {
     d.checkKeys({"application", "startFrom", "startTime", "stopAt", "endTime", "deltaT", "adjustTimeStep",
-                 "maxCo", "maxDeltaT", "writeControl", "writeInterval", "writeFormat", "purgeWrite", "backend",
-                 "functions"});
+                 "maxCo", "maxDeltaT", "writeControl", "writeInterval", "writeFormat", "purgeWrite",
+                 "backend", "functions"});
     ControlSettings c;
     c.startFromLatest = d.getChoiceOr("startFrom", {"startTime", "latestTime"}, "startTime") == "latestTime";
     c.startTime = d.getScalarOr("startTime", 0.0);
@@ -80,16 +81,19 @@ ControlSettings readControlDict(const Dictionary& d) {
     if (c.maxCo <= 0) throw InputError(d.lookup("maxCo").where, "maxCo must be > 0");
     c.maxDeltaT = d.getScalarOr("maxDeltaT", c.maxDeltaT);
     if (c.maxDeltaT <= 0) throw InputError(d.lookup("maxDeltaT").where, "maxDeltaT must be > 0");
-    std::string control = d.getChoiceOr("writeControl", {"timeStep", "runTime", "adjustableRunTime"}, "timeStep");
+    std::string control =
+        d.getChoiceOr("writeControl", {"timeStep", "runTime", "adjustableRunTime"}, "timeStep");
     c.writeByRunTime = control != "timeStep";
     c.writeInterval = d.getScalar("writeInterval");
     if (c.writeInterval <= 0) throw InputError(d.lookup("writeInterval").where, "writeInterval must be > 0");
     if (!c.writeByRunTime && c.writeInterval != static_cast<long>(c.writeInterval))
-        throw InputError(d.lookup("writeInterval").where, "writeInterval counts steps with writeControl timeStep: "
-                                                          "it must be a whole number");
+        throw InputError(d.lookup("writeInterval").where,
+                         "writeInterval counts steps with writeControl timeStep: "
+                         "it must be a whole number");
     c.binary = d.getChoiceOr("writeFormat", {"binary", "ascii"}, "binary") == "binary";
     const long purge = d.getIntegerOr("purgeWrite", 0);
-    if (purge < 0) throw InputError(d.lookup("purgeWrite").where, "purgeWrite must be >= 0 (0 keeps every state)");
+    if (purge < 0)
+        throw InputError(d.lookup("purgeWrite").where, "purgeWrite must be >= 0 (0 keeps every state)");
     c.purgeWrite = static_cast<int>(purge);
     if (d.found("backend")) c.backend = readBackend(d.subDict("backend"));
     if (d.found("functions"))

@@ -35,7 +35,8 @@ std::string readFamily(const Dictionary& d, const ChoiceTable<Value>& table, Sch
 }  // namespace
 
 SchemeSettings readMpsSchemes(const Dictionary& d) {
-    d.checkKeys({"kernel", "radii", "pressureSource", "surfaceDetection", "pressureGradient", "negativePressure", "collision"});
+    d.checkKeys({"kernel", "radii", "pressureSource", "surfaceDetection", "pressureGradient",
+                 "negativePressure", "collision"});
     SchemeSettings s;
     s.kernel = d.getChoiceOr("kernel", kernelChoices().keywords(), s.kernel);
     if (d.found("radii")) {

@@ -15,7 +15,8 @@ PressureSolverSettings readMpsSolution(const Dictionary& d) {
     s.tolerance = p.getScalarOr("tolerance", s.tolerance);
     if (s.tolerance <= 0) throw InputError(p.lookup("tolerance").where, "tolerance must be > 0");
     s.relTol = p.getScalarOr("relTol", s.relTol);
-    if (s.relTol < 0 || s.relTol >= 1) throw InputError(p.lookup("relTol").where, "relTol must lie in [0, 1)");
+    if (s.relTol < 0 || s.relTol >= 1)
+        throw InputError(p.lookup("relTol").where, "relTol must lie in [0, 1)");
     s.maxIter = static_cast<int>(p.getIntegerOr("maxIter", s.maxIter));
     if (s.maxIter < 1) throw InputError(p.lookup("maxIter").where, "maxIter must be >= 1");
     return s;

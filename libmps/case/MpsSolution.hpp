@@ -8,7 +8,7 @@
 namespace mps {
 
 struct PressureSolverSettings {
-    std::string solver = "BiCGSTAB";    // BiCGSTAB | CG | direct
+    std::string solver = "BiCGSTAB";        // BiCGSTAB | CG | direct
     std::string preconditioner = "Jacobi";  // none | Jacobi
     double tolerance = 1e-8;
     double relTol = 0;

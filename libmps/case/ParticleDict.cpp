@@ -19,7 +19,8 @@ void readBox(const Dictionary& d, int dimensions, Vector3& min, Vector3& max) {
     min = readPoint(d, "min", dimensions);
     max = readPoint(d, "max", dimensions);
     for (int k = 0; k < dimensions; ++k)
-        if (!(max[k] > min[k])) throw InputError(d.lookup("max").where, "'max' must exceed 'min' in every direction");
+        if (!(max[k] > min[k]))
+            throw InputError(d.lookup("max").where, "'max' must exceed 'min' in every direction");
 }
 
 int readLayers(const Dictionary& d, const std::string& key, int fallback) {

@@ -11,12 +11,12 @@ namespace mps {
 
 struct RegionSettings {
     std::string name;
-    bool fluid = true;        // type fluid | wall
-    bool container = false;   // shape container (walls only) | box
+    bool fluid = true;       // type fluid | wall
+    bool container = false;  // shape container (walls only) | box
     Vector3 min{}, max{};
     int wallLayers = 2;
-    int dummyLayers = 2;      // container only; a wall box is dummy inside its wall layers
-    std::string motion;       // empty: fixed
+    int dummyLayers = 2;  // container only; a wall box is dummy inside its wall layers
+    std::string motion;   // empty: fixed
     SourceLocation where;
     SourceLocation motionWhere;
 };

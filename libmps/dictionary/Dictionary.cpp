@@ -195,9 +195,10 @@ void Dictionary::checkKeys(const std::vector<std::string>& valid) const {
     for (const auto& entry : entries_) {
         if ((entry.key == "FoamFile" && topLevel_) || entry.usedAsMacro) continue;
         if (std::find(valid.begin(), valid.end(), entry.key) == valid.end())
-            throw InputError(entry.where, "unknown keyword '" + entry.key + "' in " +
-                                              (topLevel_ ? std::string("this file") : "dictionary '" + name_ + "'") +
-                                              "; valid: " + joinWords(valid));
+            throw InputError(entry.where,
+                             "unknown keyword '" + entry.key + "' in " +
+                                 (topLevel_ ? std::string("this file") : "dictionary '" + name_ + "'") +
+                                 "; valid: " + joinWords(valid));
     }
 }
 

@@ -25,7 +25,7 @@ struct Entry {
 };
 
 class Dictionary {
-public:
+  public:
     // `topLevel` is false for sub-dictionaries: messages then name the dictionary.
     Dictionary(std::string name, SourceLocation where, bool topLevel = true)
         : name_(std::move(name)), where_(std::move(where)), topLevel_(topLevel) {}
@@ -55,7 +55,7 @@ public:
     std::string getChoice(const std::string& key, const std::vector<std::string>& valid) const;
     std::string getChoiceOr(const std::string& key, const std::vector<std::string>& valid,
                             const std::string& fallback) const;
-    std::vector<double> getVector(const std::string& key) const;  // (a b c)
+    std::vector<double> getVector(const std::string& key) const;                   // (a b c)
     std::vector<std::vector<double>> getVectorList(const std::string& key) const;  // ((..) (..))
     std::vector<std::string> getWordList(const std::string& key) const;            // (a b)
     const Dictionary& subDict(const std::string& key) const;
@@ -71,7 +71,7 @@ public:
     // "'backend' in system/controlDict" — how the dictionary reads in messages.
     std::string describe() const;
 
-private:
+  private:
     [[noreturn]] void fail(const Entry& entry, const std::string& expected) const;
     const Token& singleToken(const Entry& entry, const std::string& expected) const;
 

@@ -14,10 +14,10 @@ namespace {
 constexpr int maxIncludeDepth = 32;
 
 class Parser {
-public:
+  public:
     void parseEntries(Tokenizer& tokens, Dictionary& dict, bool closedByBrace, int includeDepth);
 
-private:
+  private:
     void parseDirective(Tokenizer& tokens, const Token& directive, Dictionary& dict, int includeDepth);
     void parseValue(Tokenizer& tokens, Entry& entry);
     const Entry& resolveMacro(const Token& use) const;
@@ -31,15 +31,16 @@ void Parser::parseEntries(Tokenizer& tokens, Dictionary& dict, bool closedByBrac
         Token t = tokens.next();
         if (t.isEnd()) {
             if (closedByBrace)
-                throw InputError(t.where, "expected '}' to close dictionary '" + dict.name() + "' opened at line " +
-                                              std::to_string(dict.where().line));
+                throw InputError(t.where, "expected '}' to close dictionary '" + dict.name() +
+                                              "' opened at line " + std::to_string(dict.where().line));
             break;
         }
         if (t.isPunct('}')) {
             if (closedByBrace) break;
             throw InputError(t.where, "unexpected '}': no dictionary is open here");
         }
-        if (t.kind == Token::Kind::Punct) throw InputError(t.where, "expected a keyword, got " + t.describe());
+        if (t.kind == Token::Kind::Punct)
+            throw InputError(t.where, "expected a keyword, got " + t.describe());
 
         if (t.isWord() && t.text[0] == '#') {
             parseDirective(tokens, t, dict, includeDepth);
@@ -49,8 +50,9 @@ void Parser::parseEntries(Tokenizer& tokens, Dictionary& dict, bool closedByBrac
             // `$dict` where a keyword is expected merges that dictionary's entries.
             const Entry& source = resolveMacro(t);
             if (!source.isDict())
-                throw InputError(t.where, "macro " + t.text + " stands where a keyword is expected, so it must "
-                                          "name a dictionary");
+                throw InputError(t.where, "macro " + t.text +
+                                              " stands where a keyword is expected, so it must "
+                                              "name a dictionary");
             for (const Entry& e : source.dict->entries()) dict.add(e);
             if (tokens.peek().isPunct(';')) tokens.next();
             continue;
@@ -106,7 +108,8 @@ void Parser::parseValue(Tokenizer& tokens, Entry& entry) {
         if (t.isPunct('[')) open.push_back(']');
         if (t.isPunct(')') || t.isPunct(']')) {
             if (open.empty() || open.back() != t.text[0])
-                throw InputError(t.where, "unbalanced " + t.describe() + " in the value of '" + entry.key + "'");
+                throw InputError(t.where,
+                                 "unbalanced " + t.describe() + " in the value of '" + entry.key + "'");
             open.pop_back();
         }
         if (t.isWord() && t.text.size() > 1 && t.text[0] == '$') {

@@ -15,14 +15,14 @@ struct SourceLocation {
 };
 
 class InputError : public std::runtime_error {
-public:
+  public:
     InputError(const SourceLocation& where, const std::string& message)
         : std::runtime_error(where.str() + ": " + message), where_(where) {}
     explicit InputError(const std::string& message) : std::runtime_error(message) {}
 
     const SourceLocation& where() const { return where_; }
 
-private:
+  private:
     SourceLocation where_;
 };
 

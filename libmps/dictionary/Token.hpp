@@ -21,9 +21,12 @@ struct Token {
     // How the token reads in an error message.
     std::string describe() const {
         switch (kind) {
-            case Kind::End: return "end of file";
-            case Kind::String: return "\"" + text + "\"";
-            default: return "'" + text + "'";
+            case Kind::End:
+                return "end of file";
+            case Kind::String:
+                return "\"" + text + "\"";
+            default:
+                return "'" + text + "'";
         }
     }
 };

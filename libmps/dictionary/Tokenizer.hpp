@@ -9,7 +9,7 @@
 namespace mps {
 
 class Tokenizer {
-public:
+  public:
     // Reads the whole file; throws InputError if it cannot be opened.
     explicit Tokenizer(const std::string& path);
     Tokenizer(const std::string& name, std::string text);
@@ -18,7 +18,7 @@ public:
     const Token& peek();
     const std::string& file() const { return file_; }
 
-private:
+  private:
     Token scan();
     void skipSpaceAndComments();
     SourceLocation here() const { return {file_, line_}; }

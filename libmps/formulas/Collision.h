@@ -14,8 +14,7 @@
 #endif
 
 /* (1 + e) m_j / (m_i + m_j), equal masses */
-MPS_INLINE mps_real mps_collision_mass_share(mps_real coefficient)
-{
+MPS_INLINE mps_real mps_collision_mass_share(mps_real coefficient) {
     return (1 + coefficient) * (mps_real)0.5;
 }
 
@@ -23,9 +22,8 @@ MPS_INLINE mps_real mps_collision_mass_share(mps_real coefficient)
  * (ex, ey, ez) = r_j - r_i, (du, dv, dw) = u_i - u_j: where i approaches j,
  * change -= share (du . e / r) e / r. Coincident particles have no direction
  * to push along. */
-MPS_INLINE void mps_collision_add(mps_real change[3], mps_real massShare, mps_real r2, mps_real ex, mps_real ey,
-                                  mps_real ez, mps_real du, mps_real dv, mps_real dw)
-{
+MPS_INLINE void mps_collision_add(mps_real change[3], mps_real massShare, mps_real r2, mps_real ex,
+                                  mps_real ey, mps_real ez, mps_real du, mps_real dv, mps_real dw) {
     if (r2 <= 0) return;
     const mps_real r = sqrt(r2);
     const mps_real approach = (du * ex + dv * ey + dw * ez) / r;

@@ -10,15 +10,13 @@
 #endif
 
 /* u* = u + dt (a + g), r* = r + dt u* */
-MPS_INLINE void mps_predict(mps_real* r, mps_real* u, mps_real dt, mps_real acceleration, mps_real g)
-{
+MPS_INLINE void mps_predict(mps_real* r, mps_real* u, mps_real dt, mps_real acceleration, mps_real g) {
     *u += dt * (acceleration + g);
     *r += dt * *u;
 }
 
 /* u += du, r += dt du */
-MPS_INLINE void mps_change_velocity(mps_real* r, mps_real* u, mps_real dt, mps_real du)
-{
+MPS_INLINE void mps_change_velocity(mps_real* r, mps_real* u, mps_real dt, mps_real du) {
     *u += du;
     *r += dt * du;
 }

@@ -11,8 +11,7 @@
 #endif
 
 /* 2D / (n0 lambda) */
-MPS_INLINE mps_real mps_laplacian_coefficient(int dimensions, mps_real n0, mps_real lambda)
-{
+MPS_INLINE mps_real mps_laplacian_coefficient(int dimensions, mps_real n0, mps_real lambda) {
     return (mps_real)2 * dimensions / (n0 * lambda);
 }
 

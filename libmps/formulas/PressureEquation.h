@@ -28,15 +28,13 @@ MPS_INLINE bool mps_in_equation(int type, int surface) { return mps_has_pressure
 /* c W(r_ij) of a fluid or wall neighbour within the Laplacian radius re,
  * r2 = r_ij^2, c the Laplacian coefficient: added to the diagonal, and
  * negated off it where j is not on the surface. */
-MPS_INLINE mps_real mps_laplacian_entry(int kernelType, mps_real re, mps_real coefficient, mps_real r2)
-{
+MPS_INLINE mps_real mps_laplacian_entry(int kernelType, mps_real re, mps_real coefficient, mps_real r2) {
     return coefficient * mps_weight(kernelType, sqrt(r2), re);
 }
 
 /* The finish of a row in the equation: one with no fluid or wall neighbour
  * at all has nothing to balance, so p = 0 there. */
-MPS_INLINE void mps_close_row(mps_acc* diagonal, mps_real* rhs)
-{
+MPS_INLINE void mps_close_row(mps_acc* diagonal, mps_real* rhs) {
     if (*diagonal <= 0) {
         *diagonal = 1;
         *rhs = 0;
@@ -44,8 +42,7 @@ MPS_INLINE void mps_close_row(mps_acc* diagonal, mps_real* rhs)
 }
 
 /* A row touches a surface particle where its diagonal exceeds the sum of its off-diagonals (-sum A_ij). */
-MPS_INLINE bool mps_row_touches_surface(mps_acc diagonal, mps_acc offDiagonalSum)
-{
+MPS_INLINE bool mps_row_touches_surface(mps_acc diagonal, mps_acc offDiagonalSum) {
     return diagonal - offDiagonalSum > 1e-9 * diagonal;
 }
 

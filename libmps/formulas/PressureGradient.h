@@ -27,21 +27,18 @@ MPS_INLINE bool mps_gradient_uses_minimum(int scheme) { return scheme == MPS_GRA
 /* The pressure the neighbours' pressures are taken against: -p_i
  * (symmetric), or p_i to be lowered to p_min,i by mps_lower_reference for
  * every fluid or wall neighbour within the gradient radius (minimum). */
-MPS_INLINE mps_real mps_gradient_reference(int scheme, mps_real pi)
-{
+MPS_INLINE mps_real mps_gradient_reference(int scheme, mps_real pi) {
     return scheme == MPS_GRADIENT_SYMMETRIC ? -pi : pi;
 }
 
-MPS_INLINE void mps_lower_reference(mps_real* reference, mps_real pj)
-{
+MPS_INLINE void mps_lower_reference(mps_real* reference, mps_real pj) {
     if (pj < *reference) *reference = pj;
 }
 
 /* The pair term of a fluid or wall neighbour within the gradient radius re:
  * r2 = r_ij^2, (dx, dy, dz) = r_j - r_i. */
-MPS_INLINE void mps_gradient_add(mps_acc sum[3], int kernelType, mps_real re, mps_real r2, mps_real dx, mps_real dy,
-                                 mps_real dz, mps_real pj, mps_real reference)
-{
+MPS_INLINE void mps_gradient_add(mps_acc sum[3], int kernelType, mps_real re, mps_real r2, mps_real dx,
+                                 mps_real dy, mps_real dz, mps_real pj, mps_real reference) {
     if (r2 <= 0) return;
     const mps_real f = (pj - reference) / r2 * mps_weight(kernelType, sqrt(r2), re);
     sum[0] += f * dx;
@@ -53,8 +50,7 @@ MPS_INLINE void mps_gradient_add(mps_acc sum[3], int kernelType, mps_real re, mp
 MPS_INLINE mps_real mps_pressure_gradient(mps_real scale, mps_acc sum) { return (mps_real)(scale * sum); }
 
 /* The velocity change of the correction, one component: -dt/rho <grad p>. */
-MPS_INLINE mps_real mps_velocity_correction(mps_real dt, mps_real rho, mps_real gradient)
-{
+MPS_INLINE mps_real mps_velocity_correction(mps_real dt, mps_real rho, mps_real gradient) {
     return -dt / rho * gradient;
 }
 

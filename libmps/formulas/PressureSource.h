@@ -24,22 +24,19 @@
 MPS_INLINE mps_real mps_density_source_factor(mps_real rho, mps_real dt) { return -rho / (dt * dt); }
 
 /* (1 - gamma) rho / dt */
-MPS_INLINE mps_real mps_divergence_source_factor(mps_real gamma, mps_real rho, mps_real dt)
-{
+MPS_INLINE mps_real mps_divergence_source_factor(mps_real gamma, mps_real rho, mps_real dt) {
     return (1 - gamma) * rho / dt;
 }
 
 /* Whether the source of a particle of `type` by the source with id `source` needs the velocity divergence. */
-MPS_INLINE bool mps_source_needs_divergence(int source, int type)
-{
+MPS_INLINE bool mps_source_needs_divergence(int source, int type) {
     return source == MPS_SOURCE_MIXED && mps_has_pressure(type);
 }
 
 /* The pair term of the divergence, a neighbour within the gradient radius re:
  * r2 = r_ij^2, (dx, dy, dz) = r_j - r_i, (du, dv, dw) = u_j - u_i. */
-MPS_INLINE void mps_divergence_add(mps_acc* sum, int kernelType, mps_real re, mps_real r2, mps_real dx, mps_real dy,
-                                   mps_real dz, mps_real du, mps_real dv, mps_real dw)
-{
+MPS_INLINE void mps_divergence_add(mps_acc* sum, int kernelType, mps_real re, mps_real r2, mps_real dx,
+                                   mps_real dy, mps_real dz, mps_real du, mps_real dv, mps_real dw) {
     if (r2 <= 0) return;
     *sum += (du * dx + dv * dy + dw * dz) / r2 * mps_weight(kernelType, sqrt(r2), re);
 }
@@ -49,9 +46,9 @@ MPS_INLINE mps_acc mps_velocity_divergence(mps_real scale, mps_acc sum) { return
 
 /* The finish: the source of one particle from its n*, and its <div u> where
  * mps_source_needs_divergence says so (0 elsewhere). */
-MPS_INLINE mps_real mps_pressure_source(int source, int type, mps_real nStar, mps_real n0, mps_real densityFactor,
-                                        mps_real divergenceFactor, mps_real gamma, mps_acc divergence)
-{
+MPS_INLINE mps_real mps_pressure_source(int source, int type, mps_real nStar, mps_real n0,
+                                        mps_real densityFactor, mps_real divergenceFactor, mps_real gamma,
+                                        mps_acc divergence) {
     const mps_real compression = densityFactor * (nStar - n0) / n0;
     if (!mps_source_needs_divergence(source, type)) return compression;
     return (mps_real)(divergenceFactor * divergence) + gamma * compression;

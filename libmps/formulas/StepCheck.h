@@ -7,14 +7,14 @@
 #include "formulas/Real.h"
 #endif
 
-MPS_INLINE bool mps_particle_is_finite(mps_real x, mps_real y, mps_real z, mps_real u, mps_real v, mps_real w)
-{
+MPS_INLINE bool mps_particle_is_finite(mps_real x, mps_real y, mps_real z, mps_real u, mps_real v,
+                                       mps_real w) {
     return isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w);
 }
 
 MPS_INLINE bool mps_particle_is_inside(int dimensions, mps_real x, mps_real y, mps_real z, mps_real minX,
-                                       mps_real minY, mps_real minZ, mps_real maxX, mps_real maxY, mps_real maxZ)
-{
+                                       mps_real minY, mps_real minZ, mps_real maxX, mps_real maxY,
+                                       mps_real maxZ) {
     const bool inPlane = x >= minX && x <= maxX && y >= minY && y <= maxY;
     return inPlane && (dimensions == 2 || (z >= minZ && z <= maxZ));
 }

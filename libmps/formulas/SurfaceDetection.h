@@ -35,8 +35,7 @@ typedef struct {
 /* The pair term of a neighbour within the number-density radius re,
  * r2 = r_ij^2, (dx, dy, dz) = r_i - r_j. */
 MPS_INLINE void mps_density_add(mps_density_sum* sum, int kernelType, mps_real re, mps_real r2, mps_real dx,
-                                mps_real dy, mps_real dz)
-{
+                                mps_real dy, mps_real dz) {
     const mps_real r = sqrt(r2), w = mps_weight(kernelType, r, re);
     sum->n += w;
     if (r > 0) {
@@ -52,8 +51,7 @@ MPS_INLINE mps_real mps_asymmetry_threshold(mps_real alpha, mps_real F0) { retur
 /* The finish: whether a particle of `type` with the sums `sum` is on the
  * surface, by the scheme with id `scheme`. */
 MPS_INLINE bool mps_on_surface(int scheme, int type, mps_density_sum sum, int dimensions, mps_real n0,
-                               mps_real beta, mps_real asymmetryThreshold)
-{
+                               mps_real beta, mps_real asymmetryThreshold) {
     if (!mps_has_pressure(type)) return false;
     bool onSurface = sum.n < beta * n0;
     if (scheme == MPS_SURFACE_ASYMMETRY && onSurface && sum.n >= (mps_real)MPS_SPARSE_NUMBER_DENSITY * n0)

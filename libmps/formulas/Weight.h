@@ -13,20 +13,17 @@
 
 /* Improved kernel (Zhang & Wan 2011), non-singular at r = 0:
  * W(r) = re / (0.85 r + 0.15 re) - 1. */
-MPS_INLINE mps_real mps_weight_improved(mps_real r, mps_real re)
-{
+MPS_INLINE mps_real mps_weight_improved(mps_real r, mps_real re) {
     return r < re ? re / ((mps_real)0.85 * r + (mps_real)0.15 * re) - (mps_real)1 : (mps_real)0;
 }
 
 /* Original kernel (Koshizuka & Oka 1996): W(r) = re / r - 1, singular at 0. */
-MPS_INLINE mps_real mps_weight_original(mps_real r, mps_real re)
-{
+MPS_INLINE mps_real mps_weight_original(mps_real r, mps_real re) {
     return r < re ? re / r - (mps_real)1 : (mps_real)0;
 }
 
 /* W(r) of the kernel with id `kernelType` (one of the MPS_KERNEL_ ids: the choice table admits no other). */
-MPS_INLINE mps_real mps_weight(int kernelType, mps_real r, mps_real re)
-{
+MPS_INLINE mps_real mps_weight(int kernelType, mps_real r, mps_real re) {
     if (kernelType == MPS_KERNEL_ORIGINAL) return mps_weight_original(r, re);
     return mps_weight_improved(r, re);
 }

@@ -9,17 +9,18 @@
 namespace mps {
 
 class PhaseTimers {
-public:
+  public:
     // Adds the time since construction to `phase` when it goes out of scope.
     class Scope {
-    public:
+      public:
         Scope(PhaseTimers& timers, const std::string& phase)
             : timers_(timers), phase_(phase), start_(std::chrono::steady_clock::now()) {}
         ~Scope() {
-            timers_.add(phase_, std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count());
+            timers_.add(phase_,
+                        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count());
         }
 
-    private:
+      private:
         PhaseTimers& timers_;
         std::string phase_;
         std::chrono::steady_clock::time_point start_;
@@ -28,7 +29,7 @@ public:
     void add(const std::string& phase, double seconds);
     void print(std::ostream& out) const;
 
-private:
+  private:
     std::vector<std::pair<std::string, double>> phases_;  // in order of first use
 };
 

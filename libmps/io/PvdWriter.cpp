@@ -35,7 +35,8 @@ void PvdWriter::write() const {
         << "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
         << "  <Collection>\n";
     for (const auto& f : frames_)
-        out << "    <DataSet timestep=\"" << f.time << "\" group=\"\" part=\"0\" file=\"" << f.file << "\"/>\n";
+        out << "    <DataSet timestep=\"" << f.time << "\" group=\"\" part=\"0\" file=\"" << f.file
+            << "\"/>\n";
     out << "  </Collection>\n</VTKFile>\n";
     writeFileAtomically(path_, out.str());
 }

@@ -9,7 +9,7 @@
 namespace mps {
 
 class PvdWriter {
-public:
+  public:
     struct Frame {
         double time;
         std::string file;  // relative to the .pvd
@@ -22,7 +22,7 @@ public:
     void add(double time, const std::string& file);
     const std::vector<Frame>& frames() const { return frames_; }
 
-private:
+  private:
     void write() const;
 
     std::filesystem::path path_;

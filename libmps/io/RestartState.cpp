@@ -21,7 +21,8 @@ void put(std::ostream& out, const T& value) {
 }
 template <class T>
 void putArray(std::ostream& out, const std::vector<T>& values) {
-    out.write(reinterpret_cast<const char*>(values.data()), static_cast<std::streamsize>(values.size() * sizeof(T)));
+    out.write(reinterpret_cast<const char*>(values.data()),
+              static_cast<std::streamsize>(values.size() * sizeof(T)));
 }
 template <class T>
 void get(std::istream& in, T& value) {
@@ -36,7 +37,8 @@ void getArray(std::istream& in, std::vector<T>& values, std::size_t n) {
 // Every array of the state, in file order.
 template <class Double, class Int>
 void forEachArray(Particles& p, Double onDouble, Int onInt) {
-    for (auto* a : {&p.x, &p.y, &p.z, &p.u, &p.v, &p.w, &p.p, &p.n, &p.homeX, &p.homeY, &p.homeZ}) onDouble(*a);
+    for (auto* a : {&p.x, &p.y, &p.z, &p.u, &p.v, &p.w, &p.p, &p.n, &p.homeX, &p.homeY, &p.homeZ})
+        onDouble(*a);
     for (auto* a : {&p.surface, &p.type, &p.id, &p.motion}) onInt(*a);
 }
 
@@ -74,8 +76,9 @@ std::filesystem::path writeRestart(const std::filesystem::path& caseDir, const R
         put(out, state.maxSpeed);
         put(out, static_cast<std::int64_t>(state.nextFrame));
         Particles& p = const_cast<Particles&>(state.particles);  // forEachArray only reads here
-        forEachArray(p, [&](std::vector<double>& a) { putArray(out, a); },
-                     [&](std::vector<std::int32_t>& a) { putArray(out, a); });
+        forEachArray(
+            p, [&](std::vector<double>& a) { putArray(out, a); },
+            [&](std::vector<std::int32_t>& a) { putArray(out, a); });
         if (!out) throw std::runtime_error("cannot write restart state '" + path.string() + "'");
     }
     commitFile(path);
@@ -97,8 +100,9 @@ RestartState readRestart(const std::filesystem::path& file) {
     s.nextFrame = static_cast<long>(frame);
     s.particles.dimensions = h.dims;
     const std::size_t count = static_cast<std::size_t>(h.count);
-    forEachArray(s.particles, [&](std::vector<double>& a) { getArray(in, a, count); },
-                 [&](std::vector<std::int32_t>& a) { getArray(in, a, count); });
+    forEachArray(
+        s.particles, [&](std::vector<double>& a) { getArray(in, a, count); },
+        [&](std::vector<std::int32_t>& a) { getArray(in, a, count); });
     if (!in) throw std::runtime_error("restart state '" + file.string() + "' is truncated");
     return s;
 }

@@ -24,7 +24,8 @@ struct Array {
 };
 
 template <class T>
-Array makeArray(const std::string& name, const std::string& type, int components, const std::vector<T>& values) {
+Array makeArray(const std::string& name, const std::string& type, int components,
+                const std::vector<T>& values) {
     Array a{name, type, components, {}, {}};
     const char* begin = reinterpret_cast<const char*>(values.data());
     a.bytes.assign(begin, begin + values.size() * sizeof(T));
@@ -35,7 +36,8 @@ Array makeArray(const std::string& name, const std::string& type, int components
     return a;
 }
 
-std::vector<double> interleave(const std::vector<double>& a, const std::vector<double>& b, const std::vector<double>& c) {
+std::vector<double> interleave(const std::vector<double>& a, const std::vector<double>& b,
+                               const std::vector<double>& c) {
     std::vector<double> out(3 * a.size());
     for (std::size_t i = 0; i < a.size(); ++i) {
         out[3 * i] = a[i];
@@ -58,8 +60,8 @@ void writeVtuBuiltin(const std::filesystem::path& path, const Particles& s, bool
 
     const Array points = makeArray("Points", "Float64", 3, interleave(s.x, s.y, s.z));
     const std::vector<Array> pointData = {
-        makeArray("p", "Float64", 1, s.p),          makeArray("U", "Float64", 3, interleave(s.u, s.v, s.w)),
-        makeArray("type", "Int32", 1, s.type),      makeArray("n", "Float64", 1, s.n),
+        makeArray("p", "Float64", 1, s.p),           makeArray("U", "Float64", 3, interleave(s.u, s.v, s.w)),
+        makeArray("type", "Int32", 1, s.type),       makeArray("n", "Float64", 1, s.n),
         makeArray("surface", "Int32", 1, s.surface), makeArray("id", "Int32", 1, s.id)};
     const std::vector<Array> cells = {makeArray("connectivity", "Int64", 1, connectivity),
                                       makeArray("offsets", "Int64", 1, offsets),

@@ -19,7 +19,7 @@
 namespace mps {
 
 class Backend : public ParticleSampler {
-public:
+  public:
     explicit Backend(const StepConstants& constants) : constants_(constants) {}
     virtual ~Backend() = default;
 
@@ -69,11 +69,11 @@ public:
     // The fastest fluid speed and the first bad particle (StepReport's first two fields).
     virtual StepReport checkParticles() = 0;
 
-protected:
+  protected:
     // Waits for the work a stage has queued, so that a phase's time is its own (a device's queue).
     virtual void finishStage() {}
 
-private:
+  private:
     StepConstants constants_;
     PhaseTimers phases_;
 };

@@ -26,9 +26,9 @@ void CellList::build(const Particles& particles, double cellSize) {
     key_.resize(n);
     cellStart_.assign(cellCount + 1, 0);
     for (std::size_t i = 0; i < n; ++i) {
-        key_[i] = static_cast<std::uint32_t>((cellOf(particles.x[i], 0) * cells_[1] + cellOf(particles.y[i], 1)) *
-                                                 cells_[2] +
-                                             cellOf(particles.z[i], 2));
+        key_[i] = static_cast<std::uint32_t>(
+            (cellOf(particles.x[i], 0) * cells_[1] + cellOf(particles.y[i], 1)) * cells_[2] +
+            cellOf(particles.z[i], 2));
         ++cellStart_[key_[i] + 1];
     }
     for (std::size_t c = 0; c < cellCount; ++c) cellStart_[c + 1] += cellStart_[c];

@@ -16,7 +16,7 @@
 namespace mps {
 
 class CellList {
-public:
+  public:
     CellList() = default;
     CellList(const Particles& particles, double cellSize) { build(particles, cellSize); }
 
@@ -29,16 +29,16 @@ public:
     template <class Visit>
     void forEachNear(double x, double y, double z, double radius, Visit visit) const;
 
-private:
+  private:
     long cellOf(double coordinate, int axis) const;
 
     const Particles* particles_ = nullptr;
     double cellSize_ = 1;
     double origin_[3] = {0, 0, 0};
     long cells_[3] = {1, 1, 1};
-    std::vector<std::uint32_t> key_;         // cell of each particle
-    std::vector<std::uint32_t> cellStart_;   // particles of cell c: sorted_[cellStart_[c] .. cellStart_[c+1])
-    std::vector<std::uint32_t> sorted_;      // particle indices by cell
+    std::vector<std::uint32_t> key_;        // cell of each particle
+    std::vector<std::uint32_t> cellStart_;  // particles of cell c: sorted_[cellStart_[c] .. cellStart_[c+1])
+    std::vector<std::uint32_t> sorted_;     // particle indices by cell
 };
 
 template <class Visit>

@@ -10,10 +10,10 @@
 namespace mps {
 
 struct LatticeSums {
-    double n0 = 0;      // sum_j W(r_j)
-    double lambda = 0;  // sum_j W r_j^2 / sum_j W
-    double F0 = 0;      // D / n0 |sum_{j below or level} (r_i - r_j) / r W|
-    int neighbours = 0; // lattice points with 0 < r < re
+    double n0 = 0;       // sum_j W(r_j)
+    double lambda = 0;   // sum_j W r_j^2 / sum_j W
+    double F0 = 0;       // D / n0 |sum_{j below or level} (r_i - r_j) / r W|
+    int neighbours = 0;  // lattice points with 0 < r < re
 };
 
 LatticeSums latticeSums(KernelType kernel, int dimensions, double spacing, double re);

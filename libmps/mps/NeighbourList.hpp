@@ -12,7 +12,7 @@
 namespace mps {
 
 class NeighbourList {
-public:
+  public:
     void build(const CellList& cells, const Particles& particles, double radius);
 
     std::size_t size() const { return rowStart_.empty() ? 0 : rowStart_.size() - 1; }
@@ -20,7 +20,7 @@ public:
     const std::uint32_t* end(std::size_t i) const { return index_.data() + rowStart_[i + 1]; }
     std::size_t entries() const { return index_.size(); }
 
-private:
+  private:
     std::vector<std::size_t> rowStart_;
     std::vector<std::uint32_t> index_;
 };

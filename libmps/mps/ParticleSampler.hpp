@@ -24,7 +24,7 @@ struct SampleQuery {
 };
 
 class ParticleSampler {
-public:
+  public:
     virtual ~ParticleSampler() = default;
     // For each point, the particles within the radius, in ascending index.
     virtual std::vector<std::vector<ParticleSample>> gather(const SampleQuery& query) = 0;
@@ -34,13 +34,13 @@ public:
 std::vector<std::vector<ParticleSample>> gatherFrom(const Particles& particles, const SampleQuery& query);
 
 class HostSampler : public ParticleSampler {
-public:
+  public:
     explicit HostSampler(const Particles& particles) : particles_(particles) {}
     std::vector<std::vector<ParticleSample>> gather(const SampleQuery& query) override {
         return gatherFrom(particles_, query);
     }
 
-private:
+  private:
     const Particles& particles_;
 };
 

@@ -32,8 +32,8 @@ void gradientSum(const MpsModel& m, const NeighbourList& neighbours, const Parti
 
 }  // namespace
 
-void pressureGradient(const StepConstants& k, const NeighbourList& neighbours, const Particles& s, std::size_t i,
-                      double gradient[3]) {
+void pressureGradient(const StepConstants& k, const NeighbourList& neighbours, const Particles& s,
+                      std::size_t i, double gradient[3]) {
     double sum[3];
     gradientSum(k.model, neighbours, s, i, sum);
     const double scale = mps_gradient_scale(k.dimensions, k.model.n0Gradient);

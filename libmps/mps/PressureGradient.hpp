@@ -11,8 +11,8 @@
 namespace mps {
 
 // <grad p>_i of one particle.
-void pressureGradient(const StepConstants& k, const NeighbourList& neighbours, const Particles& s, std::size_t i,
-                      double gradient[3]);
+void pressureGradient(const StepConstants& k, const NeighbourList& neighbours, const Particles& s,
+                      std::size_t i, double gradient[3]);
 
 // Applies the correction to every fluid particle; `scratch` holds the gradients.
 void correctByPressure(const StepConstants& k, const NeighbourList& neighbours, double dt, Particles& s,

@@ -42,7 +42,8 @@ double relativeResidual(const PressureSystem& system, const std::vector<double>&
     double r2 = 0, b2 = 0;
     for (std::size_t i = 0; i < system.rows(); ++i) {
         double ax = 0;
-        for (int e = system.rowStart[i]; e < system.rowStart[i + 1]; ++e) ax += system.value[e] * x[system.column[e]];
+        for (int e = system.rowStart[i]; e < system.rowStart[i + 1]; ++e)
+            ax += system.value[e] * x[system.column[e]];
         const double r = system.rhs[i] - ax;
         r2 += r * r;
         b2 += system.rhs[i] * system.rhs[i];
@@ -53,8 +54,8 @@ double relativeResidual(const PressureSystem& system, const std::vector<double>&
 namespace {
 
 template <class Solver>
-void iterate(Solver& solver, const PressureSystem& system, const PressureSolverSettings& settings, double target,
-             Eigen::VectorXd& x) {
+void iterate(Solver& solver, const PressureSystem& system, const PressureSolverSettings& settings,
+             double target, Eigen::VectorXd& x) {
     solver.setTolerance(target);
     solver.setMaxIterations(settings.maxIter);
     solver.compute(matrixOf(system));
@@ -82,23 +83,28 @@ PressureSolveReport PressureSolver::solve(const PressureSystem& system, std::vec
     if (settings_.solver == "direct") {
 #ifdef MPS_WITH_SUITESPARSE
         // Symmetric: the CSR arrays read as compressed columns are A itself.
-        const Eigen::Map<const ColMajorMatrix> A(static_cast<int>(n), static_cast<int>(n),
-                                                 static_cast<int>(system.value.size()), system.rowStart.data(),
-                                                 system.column.data(), system.value.data());
+        const Eigen::Map<const ColMajorMatrix> A(
+            static_cast<int>(n), static_cast<int>(n), static_cast<int>(system.value.size()),
+            system.rowStart.data(), system.column.data(), system.value.data());
         Eigen::CholmodSupernodalLLT<ColMajorMatrix> cholesky;
         cholesky.compute(A);
         if (cholesky.info() != Eigen::Success)
-            throw std::runtime_error("CHOLMOD could not factorise the pressure matrix (not positive definite)");
+            throw std::runtime_error(
+                "CHOLMOD could not factorise the pressure matrix (not positive definite)");
         x = cholesky.solve(Eigen::Map<const Eigen::VectorXd>(system.rhs.data(), n));
         report.iterations = 1;
 #endif
     } else if (settings_.solver == "CG") {
         if (jacobi) {
-            Eigen::ConjugateGradient<RowMajorMatrix, Eigen::Lower | Eigen::Upper, Eigen::DiagonalPreconditioner<double>> cg;
+            Eigen::ConjugateGradient<RowMajorMatrix, Eigen::Lower | Eigen::Upper,
+                                     Eigen::DiagonalPreconditioner<double>>
+                cg;
             iterate(cg, system, settings_, target, x);
             report.iterations = static_cast<int>(cg.iterations());
         } else {
-            Eigen::ConjugateGradient<RowMajorMatrix, Eigen::Lower | Eigen::Upper, Eigen::IdentityPreconditioner> cg;
+            Eigen::ConjugateGradient<RowMajorMatrix, Eigen::Lower | Eigen::Upper,
+                                     Eigen::IdentityPreconditioner>
+                cg;
             iterate(cg, system, settings_, target, x);
             report.iterations = static_cast<int>(cg.iterations());
         }

@@ -16,14 +16,14 @@
 namespace mps {
 
 class PressureSolver {
-public:
+  public:
     explicit PressureSolver(const PressureSolverSettings& settings);
     ~PressureSolver();
 
     // `p` holds the initial guess and receives the solution.
     PressureSolveReport solve(const PressureSystem& system, std::vector<double>& p);
 
-private:
+  private:
     struct Work;
     PressureSolverSettings settings_;
     std::unique_ptr<Work> work_;

@@ -16,7 +16,8 @@ double divergenceSum(const MpsModel& m, const NeighbourList& neighbours, const P
         const double dx = s.x[*j] - s.x[i], dy = s.y[*j] - s.y[i], dz = s.z[*j] - s.z[i];
         const double r2 = dx * dx + dy * dy + dz * dz;
         if (r2 >= re2) continue;
-        mps_divergence_add(&sum, kernel, re, r2, dx, dy, dz, s.u[*j] - s.u[i], s.v[*j] - s.v[i], s.w[*j] - s.w[i]);
+        mps_divergence_add(&sum, kernel, re, r2, dx, dy, dz, s.u[*j] - s.u[i], s.v[*j] - s.v[i],
+                           s.w[*j] - s.w[i]);
     }
     return sum;
 }

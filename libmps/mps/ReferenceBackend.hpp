@@ -18,7 +18,7 @@
 namespace mps {
 
 class ReferenceBackend : public Backend {
-public:
+  public:
     explicit ReferenceBackend(const StepConstants& constants);
 
     std::string description() const override { return "cpu reference, double"; }
@@ -42,7 +42,7 @@ public:
     void correctByPressure(double dt) override;
     StepReport checkParticles() override;
 
-private:
+  private:
     std::array<std::vector<double>*, 8> changingArrays();  // x y z u v w p n: what a step changes
 
     Particles state_;

@@ -20,7 +20,8 @@ void numberDensityAndSurface(const StepConstants& k, const NeighbourList& neighb
             mps_density_add(&sum, kernel, re, r2, dx, dy, dz);
         }
         numberDensity[i] = sum.n;
-        surface[i] = mps_on_surface(scheme, s.type[i], sum, k.dimensions, m.n0NumberDensity, m.beta, threshold);
+        surface[i] =
+            mps_on_surface(scheme, s.type[i], sum, k.dimensions, m.n0NumberDensity, m.beta, threshold);
     }
 }
 

@@ -19,7 +19,6 @@ double containerCoordinate(int i, int inner, double lo, double hi, double s) {
     return hi + (i - inner + 0.5) * s;
 }
 
-
 void addFluidBox(const Case& c, const RegionSettings& r, Particles& out) {
     const double s = c.particles.spacing;
     const int dims = c.particles.dimensions;
@@ -40,7 +39,8 @@ void addContainer(const Case& c, const RegionSettings& r, Particles& out) {
     const int layers = r.wallLayers + r.dummyLayers;
     const int up = dims - 1;  // the open side is +y in 2D, +z in 3D
     int inner[3] = {1, 1, 1};
-    for (int k = 0; k < dims; ++k) inner[k] = std::max(1, static_cast<int>(std::ceil((r.max[k] - r.min[k]) / s - 1e-6)));
+    for (int k = 0; k < dims; ++k)
+        inner[k] = std::max(1, static_cast<int>(std::ceil((r.max[k] - r.min[k]) / s - 1e-6)));
     int lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};  // lattice index ranges [lo, hi)
     for (int k = 0; k < dims; ++k) {
         lo[k] = -layers;
@@ -58,9 +58,10 @@ void addContainer(const Case& c, const RegionSettings& r, Particles& out) {
                 }
                 if (layer < 0) continue;
                 double pos[3] = {0, 0, 0};
-                for (int k = 0; k < dims; ++k) pos[k] = containerCoordinate(idx[k], inner[k], r.min[k], r.max[k], s);
-                out.add(pos[0], pos[1], pos[2], layer < r.wallLayers ? ParticleType::Wall : ParticleType::Dummy,
-                        motion);
+                for (int k = 0; k < dims; ++k)
+                    pos[k] = containerCoordinate(idx[k], inner[k], r.min[k], r.max[k], s);
+                out.add(pos[0], pos[1], pos[2],
+                        layer < r.wallLayers ? ParticleType::Wall : ParticleType::Dummy, motion);
             }
 }
 
@@ -139,7 +140,8 @@ Particles generateParticles(const Case& c) {
         if (!overlaps) out.add(pos[0], pos[1], pos[2], ParticleType::Fluid, -1);
     }
     for (std::size_t i = 0; i < walls.size(); ++i)
-        out.add(walls.x[i], walls.y[i], walls.z[i], static_cast<ParticleType>(walls.type[i]), walls.motion[i]);
+        out.add(walls.x[i], walls.y[i], walls.z[i], static_cast<ParticleType>(walls.type[i]),
+                walls.motion[i]);
     return out;
 }
 

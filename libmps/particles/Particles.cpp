@@ -28,10 +28,14 @@ std::size_t Particles::count(ParticleType t) const {
 
 const char* particleTypeName(int type) {
     switch (type) {
-        case MPS_FLUID: return "fluid";
-        case MPS_WALL: return "wall";
-        case MPS_DUMMY: return "dummy";
-        default: return "unknown";
+        case MPS_FLUID:
+            return "fluid";
+        case MPS_WALL:
+            return "wall";
+        case MPS_DUMMY:
+            return "dummy";
+        default:
+            return "unknown";
     }
 }
 

@@ -17,14 +17,14 @@ const char* particleTypeName(int type);
 
 struct Particles {
     int dimensions = 3;
-    std::vector<double> x, y, z;     // position, m
-    std::vector<double> u, v, w;     // velocity, m/s
-    std::vector<double> p;           // pressure, Pa
-    std::vector<double> n;           // number density / n0
-    std::vector<std::int32_t> surface;  // 1 on the free surface
-    std::vector<std::int32_t> type;     // ParticleType
-    std::vector<std::int32_t> id;       // index at generation
-    std::vector<std::int32_t> motion;   // index into Case::motions, -1 fixed
+    std::vector<double> x, y, z;              // position, m
+    std::vector<double> u, v, w;              // velocity, m/s
+    std::vector<double> p;                    // pressure, Pa
+    std::vector<double> n;                    // number density / n0
+    std::vector<std::int32_t> surface;        // 1 on the free surface
+    std::vector<std::int32_t> type;           // ParticleType
+    std::vector<std::int32_t> id;             // index at generation
+    std::vector<std::int32_t> motion;         // index into Case::motions, -1 fixed
     std::vector<double> homeX, homeY, homeZ;  // position at generation (t = 0)
 
     std::size_t size() const { return x.size(); }

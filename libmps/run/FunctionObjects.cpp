@@ -23,8 +23,9 @@ double radiusOf(const Case& c, const FunctionObjectSettings& f) {
 // A file in the probes format: '# Probe i (x y z)' lines, a '# Time' header,
 // then one row per time.
 class ProbesFormatFile : public FunctionObject {
-public:
-    ProbesFormatFile(const Case& c, const FunctionObjectSettings& f, double startTime, const std::string& field)
+  public:
+    ProbesFormatFile(const Case& c, const FunctionObjectSettings& f, double startTime,
+                     const std::string& field)
         : case_(c), settings_(f) {
         const std::filesystem::path dir = c.dir / "postProcessing" / f.name / timeName(startTime);
         std::filesystem::create_directories(dir);
@@ -40,7 +41,7 @@ public:
         out_ << "\n#" << std::setw(width - 1) << "Time" << '\n';
     }
 
-protected:
+  protected:
     void writeRow(double time, const std::vector<double>& values) {
         // A space before every column keeps long numbers apart.
         out_ << ' ' << std::setw(width - 1) << time;
@@ -56,7 +57,7 @@ protected:
 };
 
 class Probes : public ProbesFormatFile {
-public:
+  public:
     Probes(const Case& c, const FunctionObjectSettings& f, double t0) : ProbesFormatFile(c, f, t0, "p") {}
     void execute(double time, ParticleSampler& particles) override {
         writeRow(time, probePressures(case_, settings_, particles));
@@ -64,8 +65,9 @@ public:
 };
 
 class Elevation : public ProbesFormatFile {
-public:
-    Elevation(const Case& c, const FunctionObjectSettings& f, double t0) : ProbesFormatFile(c, f, t0, "elevation") {}
+  public:
+    Elevation(const Case& c, const FunctionObjectSettings& f, double t0)
+        : ProbesFormatFile(c, f, t0, "elevation") {}
     void execute(double time, ParticleSampler& particles) override {
         writeRow(time, surfaceElevations(case_, settings_, particles));
     }
@@ -73,7 +75,8 @@ public:
 
 }  // namespace
 
-std::vector<double> probePressures(const Case& c, const FunctionObjectSettings& f, ParticleSampler& particles) {
+std::vector<double> probePressures(const Case& c, const FunctionObjectSettings& f,
+                                   ParticleSampler& particles) {
     const double re = radiusOf(c, f);
     const auto near = particles.gather({f.locations, re, false});
     std::vector<double> values;
@@ -85,7 +88,8 @@ std::vector<double> probePressures(const Case& c, const FunctionObjectSettings& 
             const double dx = s.x - l[0], dy = s.y - l[1];
             const double dz = c.particles.dimensions == 3 ? s.z - l[2] : 0.0;
             const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
-            const double w = kernelWeight(kernelChoices().of(c.schemes.kernel).value, std::max(r, 1e-9 * re), re);
+            const double w =
+                kernelWeight(kernelChoices().of(c.schemes.kernel).value, std::max(r, 1e-9 * re), re);
             weighted += w * s.p;
             weights += w;
         }
@@ -94,7 +98,8 @@ std::vector<double> probePressures(const Case& c, const FunctionObjectSettings& 
     return values;
 }
 
-std::vector<double> surfaceElevations(const Case& c, const FunctionObjectSettings& f, ParticleSampler& particles) {
+std::vector<double> surfaceElevations(const Case& c, const FunctionObjectSettings& f,
+                                      ParticleSampler& particles) {
     const double l0 = c.particles.spacing;
     const bool is3D = c.particles.dimensions == 3;
     std::vector<double> values;

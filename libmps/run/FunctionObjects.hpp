@@ -15,15 +15,17 @@
 namespace mps {
 
 class FunctionObject {
-public:
+  public:
     virtual ~FunctionObject() = default;
     virtual void execute(double time, ParticleSampler& particles) = 0;
 };
 
 // The sampled values, exposed for tests: one per location, nan (probes) or 0
 // (elevation) where dry.
-std::vector<double> probePressures(const Case& c, const FunctionObjectSettings& f, ParticleSampler& particles);
-std::vector<double> surfaceElevations(const Case& c, const FunctionObjectSettings& f, ParticleSampler& particles);
+std::vector<double> probePressures(const Case& c, const FunctionObjectSettings& f,
+                                   ParticleSampler& particles);
+std::vector<double> surfaceElevations(const Case& c, const FunctionObjectSettings& f,
+                                      ParticleSampler& particles);
 
 // Opens postProcessing/<name>/<startTime>/<field> for each function object of the case.
 std::vector<std::unique_ptr<FunctionObject>> makeFunctionObjects(const Case& c, double startTime);

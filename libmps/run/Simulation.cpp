@@ -32,7 +32,7 @@ void clearEarlierOutput(const Case& c) {
 }
 
 class Run {
-public:
+  public:
     Run(const Case& c, const BackendFactory& makeBackend, std::ostream& log)
         : case_(c), log_(log), pvd_(c.dir / "VTK" / (c.name + ".pvd")) {
         checkSolverChoice();
@@ -41,7 +41,7 @@ public:
 
     int loop();
 
-private:
+  private:
     void checkSolverChoice() const;
     void start(const BackendFactory& makeBackend);
     void write(double time);
@@ -71,8 +71,9 @@ private:
 void Run::checkSolverChoice() const {
     if (case_.pressureSolver.solver != "direct") return;
     if (case_.control.backend.type != "cpu")
-        throw InputError(case_.pressureSolver.where, "solver 'direct' (the SuiteSparse reference) runs on the cpu "
-                                                     "backend only; valid with opencl: BiCGSTAB CG");
+        throw InputError(case_.pressureSolver.where,
+                         "solver 'direct' (the SuiteSparse reference) runs on the cpu "
+                         "backend only; valid with opencl: BiCGSTAB CG");
 #ifndef MPS_WITH_SUITESPARSE
     throw InputError(case_.pressureSolver.where,
                      "solver 'direct' needs clMPS built with MPS_WITH_SUITESPARSE; valid here: BiCGSTAB CG");
@@ -93,8 +94,9 @@ void Run::start(const BackendFactory& makeBackend) {
     if (restart && (restart->particles.size() != generated.size() ||
                     restart->particles.dimensions != generated.dimensions))
         throw InputError("restart state '" + restartFile->string() + "' has " +
-                         std::to_string(restart->particles.size()) + " particles but system/particleDict generates " +
-                         std::to_string(generated.size()) + ": the geometry changed since it was written");
+                         std::to_string(restart->particles.size()) +
+                         " particles but system/particleDict generates " + std::to_string(generated.size()) +
+                         ": the geometry changed since it was written");
     particles_ = restart ? restart->particles : generated;
 
     const StepConstants constants = makeStepConstants(case_, generated);
@@ -108,9 +110,10 @@ void Run::start(const BackendFactory& makeBackend) {
     log_ << "Backend: " << backend_->description() << "\n"
          << "Time step: deltaT " << control.deltaT << " s";
     if (control.adjustTimeStep) log_ << ", adjusted to maxCo " << control.maxCo;
-    if (control.adjustTimeStep && control.maxDeltaT < 1e300) log_ << " and maxDeltaT " << control.maxDeltaT << " s";
-    log_ << "\nWrite: every " << control.writeInterval << (control.writeByRunTime ? " s" : " steps") << " to VTK/"
-         << case_.name << ".pvd (" << (control.binary ? "binary" : "ascii") << ")\n";
+    if (control.adjustTimeStep && control.maxDeltaT < 1e300)
+        log_ << " and maxDeltaT " << control.maxDeltaT << " s";
+    log_ << "\nWrite: every " << control.writeInterval << (control.writeByRunTime ? " s" : " steps")
+         << " to VTK/" << case_.name << ".pvd (" << (control.binary ? "binary" : "ascii") << ")\n";
     logModel(constants.model);
 
     if (restart) {
@@ -151,22 +154,24 @@ void Run::write(double time) {
 void Run::logModel(const MpsModel& m) {
     const SchemeSettings& s = case_.schemes;
     const PressureSolverSettings& p = case_.pressureSolver;
-    log_ << "MPS: kernel " << kernelChoices().describe(s, s.kernel) << "; radii " << s.radiusNumberDensity << " "
-         << s.radiusGradient << " " << s.radiusLaplacian << " l0 (number density, gradient, Laplacian); n0 "
-         << m.n0NumberDensity << " " << m.n0Gradient << " " << m.n0Laplacian << ", lambda "
-         << m.lambda / (m.spacing * m.spacing) << " l0^2, |F|0 " << m.F0 << "\n"
+    log_ << "MPS: kernel " << kernelChoices().describe(s, s.kernel) << "; radii " << s.radiusNumberDensity
+         << " " << s.radiusGradient << " " << s.radiusLaplacian
+         << " l0 (number density, gradient, Laplacian); n0 " << m.n0NumberDensity << " " << m.n0Gradient
+         << " " << m.n0Laplacian << ", lambda " << m.lambda / (m.spacing * m.spacing) << " l0^2, |F|0 "
+         << m.F0 << "\n"
          << "     source " << pressureSourceChoices().describe(s, s.pressureSource) << "; surface "
          << surfaceDetectionChoices().describe(s, s.surfaceDetection) << "; gradient "
          << pressureGradientChoices().describe(s, s.pressureGradient) << "\n"
-         << "     negative pressure " << (s.clampNegativePressure ? "clamped to 0" : "kept") << "; collision ";
+         << "     negative pressure " << (s.clampNegativePressure ? "clamped to 0" : "kept")
+         << "; collision ";
     if (s.collision)
         log_ << s.collisionDistance << " l0, coefficient " << s.collisionCoefficient;
     else
         log_ << "off";
     log_ << "\n     PPE " << p.solver;
     if (p.solver != "direct")
-        log_ << " (" << p.preconditioner << "), tolerance " << p.tolerance << ", relTol " << p.relTol << ", maxIter "
-             << p.maxIter;
+        log_ << " (" << p.preconditioner << "), tolerance " << p.tolerance << ", relTol " << p.relTol
+             << ", maxIter " << p.maxIter;
     log_ << "\n\n";
 }
 
@@ -200,7 +205,8 @@ void Run::logProgress(bool last) {
     const double done = span > 0 ? (clock_->time() - startTime_) / span : 1.0;
     if (!last && done < nextProgress_) return;
     nextProgress_ = std::floor(done * 20 + 1e-9) / 20 + 0.05;  // every 5 %
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart_).count();
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart_).count();
     const double eta = done > 0 ? elapsed * (1 - done) / done : 0;
     log_ << "Progress " << std::fixed << std::setprecision(1) << std::setw(5) << 100 * done << " %  time "
          << std::defaultfloat << std::setprecision(6) << clock_->time() << " s  step " << clock_->step()
@@ -215,10 +221,9 @@ int Run::diverged(const StepReport& report, double failedTime) {
     log_ << "\nError: the run diverged at time " << failedTime << " (step " << clock_->step() + 1 << "): ";
     if (report.pressure.solved && !std::isfinite(report.pressure.finalResidual))
         log_ << "the pressure equation's residual is not finite; ";
-    log_
-         << particleTypeName(failed.type[i]) << " particle id " << failed.id[i] << " at (" << failed.x[i] << ' '
-         << failed.y[i] << ' ' << failed.z[i] << ") with velocity (" << failed.u[i] << ' ' << failed.v[i] << ' '
-         << failed.w[i] << ") is "
+    log_ << particleTypeName(failed.type[i]) << " particle id " << failed.id[i] << " at (" << failed.x[i]
+         << ' ' << failed.y[i] << ' ' << failed.z[i] << ") with velocity (" << failed.u[i] << ' '
+         << failed.v[i] << ' ' << failed.w[i] << ") is "
          << (std::isfinite(failed.x[i] + failed.y[i] + failed.z[i] + failed.u[i] + failed.v[i] + failed.w[i])
                  ? "outside the domain"
                  : "not finite")

@@ -12,7 +12,8 @@ constexpr double maxGrowth = 1.2;
 constexpr double timeTolerance = 1e-9;
 }  // namespace
 
-TimeControl::TimeControl(const ControlSettings& control, double spacing, double time, long step, double deltaT)
+TimeControl::TimeControl(const ControlSettings& control, double spacing, double time, long step,
+                         double deltaT)
     : control_(control), spacing_(spacing), time_(time), step_(step), deltaT_(deltaT) {}
 
 bool TimeControl::finished() const { return time_ >= control_.endTime - timeTolerance * deltaT_; }

@@ -7,7 +7,7 @@
 namespace mps {
 
 class TimeControl {
-public:
+  public:
     // `spacing` is l0 of the Courant number u dt / l0; `time`, `step` and
     // `deltaT` are where the run starts (a restart passes the saved ones).
     TimeControl(const ControlSettings& control, double spacing, double time, long step, double deltaT);
@@ -28,15 +28,15 @@ public:
     // Co = u dt / l0 of the last step.
     double courant() const { return courant_; }
 
-private:
+  private:
     double nextWriteTime() const;
 
     ControlSettings control_;
     double spacing_;
     double time_;
     long step_;
-    double deltaT_;          // the step size the controller carries on with
-    double stepTaken_ = 0;   // the step nextDeltaT returned (shortened to hit a time)
+    double deltaT_;         // the step size the controller carries on with
+    double stepTaken_ = 0;  // the step nextDeltaT returned (shortened to hit a time)
     bool landsOnWrite_ = false;
     bool writeNow_ = false;
     double courant_ = 0;

@@ -4,11 +4,10 @@
  * order is deterministic and the same after a restart) -> gather* (reorder
  * every particle array into the sorted order). */
 
-__kernel void cellKeys(const int count, __global const REAL* x, __global const REAL* y, __global const REAL* z,
-                       const REAL gridX, const REAL gridY, const REAL gridZ, const REAL cellSize,
-                       const int nx, const int ny, const int nz,
-                       __global int* key, __global int* cellCount)
-{
+__kernel void cellKeys(const int count, __global const REAL* x, __global const REAL* y,
+                       __global const REAL* z, const REAL gridX, const REAL gridY, const REAL gridZ,
+                       const REAL cellSize, const int nx, const int ny, const int nz, __global int* key,
+                       __global int* cellCount) {
     const int i = get_global_id(0);
     if (i >= count) return;
     const int k = cellKey(x[i], y[i], z[i], gridX, gridY, gridZ, cellSize, nx, ny, nz);
@@ -17,8 +16,7 @@ __kernel void cellKeys(const int count, __global const REAL* x, __global const R
 }
 
 __kernel void scatterToCells(const int count, __global const int* key, __global const int* cellStart,
-                             __global int* cellFill, __global int* order)
-{
+                             __global int* cellFill, __global int* order) {
     const int i = get_global_id(0);
     if (i >= count) return;
     const int k = key[i];
@@ -26,12 +24,11 @@ __kernel void scatterToCells(const int count, __global const int* key, __global 
 }
 
 __kernel void sortWithinCells(const int cells, __global const int* cellStart, __global const int* id,
-                              __global int* order)
-{
+                              __global int* order) {
     const int c = get_global_id(0);
     if (c >= cells) return;
     const int begin = cellStart[c], end = cellStart[c + 1];
-    for (int a = begin + 1; a < end; ++a) {  /* insertion sort: cells hold tens of particles */
+    for (int a = begin + 1; a < end; ++a) { /* insertion sort: cells hold tens of particles */
         const int moving = order[a];
         const int movingId = id[moving];
         int b = a - 1;
@@ -43,14 +40,14 @@ __kernel void sortWithinCells(const int cells, __global const int* cellStart, __
     }
 }
 
-__kernel void gatherReal(const int count, __global const int* order, __global const REAL* from, __global REAL* to)
-{
+__kernel void gatherReal(const int count, __global const int* order, __global const REAL* from,
+                         __global REAL* to) {
     const int i = get_global_id(0);
     if (i < count) to[i] = from[order[i]];
 }
 
-__kernel void gatherInt(const int count, __global const int* order, __global const int* from, __global int* to)
-{
+__kernel void gatherInt(const int count, __global const int* order, __global const int* from,
+                        __global int* to) {
     const int i = get_global_id(0);
     if (i < count) to[i] = from[order[i]];
 }
@@ -59,8 +56,7 @@ __kernel void gatherInt(const int count, __global const int* order, __global con
  * particle (itself excluded), and how many there are. */
 __kernel void listNeighbours(const int count, __global const REAL* x, __global const REAL* y,
                              __global const REAL* z, __global const int* id, GRID_PARAMS, const REAL radius,
-                             const int capacity, __global int* found, __global int* neighbourIds)
-{
+                             const int capacity, __global int* found, __global int* neighbourIds) {
     const int i = get_global_id(0);
     if (i >= count) return;
     const REAL xi = x[i], yi = y[i], zi = z[i];

@@ -2,15 +2,11 @@
  * fastest fluid speed and the smallest id of a bad particle, so the host
  * reads back one small block per step. */
 
-__kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1)))
-void checkStep(const int count,
-               __global const REAL* x, __global const REAL* y, __global const REAL* z,
-               __global const REAL* u, __global const REAL* v, __global const REAL* w,
-               __global const int* type, __global const int* id,
-               const REAL minX, const REAL minY, const REAL minZ,
-               const REAL maxX, const REAL maxY, const REAL maxZ,
-               __global REAL* groupMaxSpeed, __global int* groupBadId)
-{
+__kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1))) void checkStep(
+    const int count, __global const REAL* x, __global const REAL* y, __global const REAL* z,
+    __global const REAL* u, __global const REAL* v, __global const REAL* w, __global const int* type,
+    __global const int* id, const REAL minX, const REAL minY, const REAL minZ, const REAL maxX,
+    const REAL maxY, const REAL maxZ, __global REAL* groupMaxSpeed, __global int* groupBadId) {
     __local REAL speeds[WORK_GROUP];
     __local int bads[WORK_GROUP];
     const int i = get_global_id(0);

@@ -4,14 +4,11 @@
  * are reported by id (generation index), whatever order the arrays are in.
  * Build options: -DREAL -DDIM. */
 
-__kernel void gatherNear(const int count,
-                         __global const REAL* x, __global const REAL* y, __global const REAL* z,
-                         __global const REAL* p, __global const int* id,
-                         const int points, __global const REAL* pointXYZ,
-                         const REAL radius2, const int horizontal, const int capacity,
-                         __global int* slotCount, __global int* slotIndex,
-                         __global REAL* slotData /* x y z p per slot */)
-{
+__kernel void gatherNear(const int count, __global const REAL* x, __global const REAL* y,
+                         __global const REAL* z, __global const REAL* p, __global const int* id,
+                         const int points, __global const REAL* pointXYZ, const REAL radius2,
+                         const int horizontal, const int capacity, __global int* slotCount,
+                         __global int* slotIndex, __global REAL* slotData /* x y z p per slot */) {
     const int i = get_global_id(0);
     if (i >= count) return;
     for (int q = 0; q < points; ++q) {

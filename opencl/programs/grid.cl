@@ -8,19 +8,18 @@
  * another order there: the two backends agree to rounding, not to the bit.
  * Build options: -DREAL -DDIM; the formulas (libmps/formulas) come first. */
 
-#define GRID_PARAMS const REAL gridX, const REAL gridY, const REAL gridZ, const REAL cellSize, \
-                    const int nx, const int ny, const int nz, __global const int* cellStart
+#define GRID_PARAMS                                                                                        \
+    const REAL gridX, const REAL gridY, const REAL gridZ, const REAL cellSize, const int nx, const int ny, \
+        const int nz, __global const int *cellStart
 
-inline int cellCoordinate(const REAL c, const REAL origin, const REAL cellSize, const int n)
-{
+inline int cellCoordinate(const REAL c, const REAL origin, const REAL cellSize, const int n) {
     const REAL f = floor((c - origin) / cellSize);
-    if (!(f >= 0)) return 0;  /* below the grid, or not finite: the step check reports it */
+    if (!(f >= 0)) return 0; /* below the grid, or not finite: the step check reports it */
     return f < n ? (int)f : n - 1;
 }
 
-inline int cellKey(const REAL x, const REAL y, const REAL z, const REAL gridX, const REAL gridY, const REAL gridZ,
-                   const REAL cellSize, const int nx, const int ny, const int nz)
-{
+inline int cellKey(const REAL x, const REAL y, const REAL z, const REAL gridX, const REAL gridY,
+                   const REAL gridZ, const REAL cellSize, const int nx, const int ny, const int nz) {
     return (cellCoordinate(x, gridX, cellSize, nx) * ny + cellCoordinate(y, gridY, cellSize, ny)) * nz +
            cellCoordinate(z, gridZ, cellSize, nz);
 }
@@ -37,30 +36,32 @@ inline int cellKey(const REAL x, const REAL y, const REAL z, const REAL gridX, c
 #ifndef CELL_REACH
 #define CELL_REACH 1
 #endif
+/* clang-format off: the loop macros are laid out by hand */
 #if DIM == 3
-#define COLUMN_START_(ix, iy) (((ix) * ny + (iy)) * nz)
-#define FOR_EACH_COLUMN_(cx, cy, cz, first, last)                                                      \
-        for (int ix_ = max(cx - CELL_REACH, 0); ix_ <= min(cx + CELL_REACH, nx - 1); ++ix_)          \
-            for (int iy_ = max(cy - CELL_REACH, 0); iy_ <= min(cy + CELL_REACH, ny - 1); ++iy_) {    \
-                const int first = COLUMN_START_(ix_, iy_) + max(cz - CELL_REACH, 0);                 \
-                const int last = COLUMN_START_(ix_, iy_) + min(cz + CELL_REACH, nz - 1);
+#define COLUMN_START_(ix, iy) (((ix)*ny + (iy)) * nz)
+#define FOR_EACH_COLUMN_(cx, cy, cz, first, last)                                             \
+    for (int ix_ = max(cx - CELL_REACH, 0); ix_ <= min(cx + CELL_REACH, nx - 1); ++ix_)       \
+        for (int iy_ = max(cy - CELL_REACH, 0); iy_ <= min(cy + CELL_REACH, ny - 1); ++iy_) { \
+            const int first = COLUMN_START_(ix_, iy_) + max(cz - CELL_REACH, 0);              \
+            const int last = COLUMN_START_(ix_, iy_) + min(cz + CELL_REACH, nz - 1);
 #define END_EACH_COLUMN_ }
 #else
-#define FOR_EACH_COLUMN_(cx, cy, cz, first, last)                                                      \
-        for (int ix_ = max(cx - CELL_REACH, 0); ix_ <= min(cx + CELL_REACH, nx - 1); ++ix_) {        \
-            const int first = ix_ * ny + max(cy - CELL_REACH, 0);                                    \
-            const int last = ix_ * ny + min(cy + CELL_REACH, ny - 1);
+#define FOR_EACH_COLUMN_(cx, cy, cz, first, last)                                         \
+    for (int ix_ = max(cx - CELL_REACH, 0); ix_ <= min(cx + CELL_REACH, nx - 1); ++ix_) { \
+        const int first = ix_ * ny + max(cy - CELL_REACH, 0);                             \
+        const int last = ix_ * ny + min(cy + CELL_REACH, ny - 1);
 #define END_EACH_COLUMN_ }
 #endif
-#define FOR_EACH_NEIGHBOUR(px, py, pz, j)                                                              \
-    {                                                                                                  \
-        const int cx_ = cellCoordinate(px, gridX, cellSize, nx);                                       \
-        const int cy_ = cellCoordinate(py, gridY, cellSize, ny);                                       \
-        const int cz_ = cellCoordinate(pz, gridZ, cellSize, nz);                                       \
-        FOR_EACH_COLUMN_(cx_, cy_, cz_, first_, last_)                                                 \
-            const int end_ = cellStart[last_ + 1];                                                     \
-            for (int j = cellStart[first_]; j < end_; ++j) {
+#define FOR_EACH_NEIGHBOUR(px, py, pz, j)                        \
+    {                                                            \
+        const int cx_ = cellCoordinate(px, gridX, cellSize, nx); \
+        const int cy_ = cellCoordinate(py, gridY, cellSize, ny); \
+        const int cz_ = cellCoordinate(pz, gridZ, cellSize, nz); \
+        FOR_EACH_COLUMN_(cx_, cy_, cz_, first_, last_)           \
+        const int end_ = cellStart[last_ + 1];                   \
+        for (int j = cellStart[first_]; j < end_; ++j) {
 #define END_EACH_NEIGHBOUR \
-            }              \
-        END_EACH_COLUMN_   \
+    }                      \
+    END_EACH_COLUMN_       \
     }
+/* clang-format on */

@@ -17,8 +17,7 @@
 /* The slots of the scalar buffer and the operations of reduceScalars: SolverSlots.h. */
 
 /* Leaves the work-group's sums of a and b in sa[0] and sb[0]. */
-inline void treeSums(mps_acc a, mps_acc b, __local mps_acc* sa, __local mps_acc* sb)
-{
+inline void treeSums(mps_acc a, mps_acc b, __local mps_acc* sa, __local mps_acc* sb) {
     const int lid = get_local_id(0);
     sa[lid] = a;
     sb[lid] = b;
@@ -37,14 +36,14 @@ inline void treeSums(mps_acc a, mps_acc b, __local mps_acc* sa, __local mps_acc*
  * at every barrier) each work-item writes its own pair instead, and
  * reduceScalars adds them all. */
 #ifdef PARTIAL_PER_ITEM
-inline void groupSums(mps_acc a, mps_acc b, __local mps_acc* sa, __local mps_acc* sb, __global mps_acc* partial)
-{
+inline void groupSums(mps_acc a, mps_acc b, __local mps_acc* sa, __local mps_acc* sb,
+                      __global mps_acc* partial) {
     partial[2 * get_global_id(0)] = a;
     partial[2 * get_global_id(0) + 1] = b;
 }
 #else
-inline void groupSums(mps_acc a, mps_acc b, __local mps_acc* sa, __local mps_acc* sb, __global mps_acc* partial)
-{
+inline void groupSums(mps_acc a, mps_acc b, __local mps_acc* sa, __local mps_acc* sb,
+                      __global mps_acc* partial) {
     treeSums(a, b, sa, sb);
     if (get_local_id(0) == 0) {
         partial[2 * get_group_id(0)] = sa[0];
@@ -54,25 +53,22 @@ inline void groupSums(mps_acc a, mps_acc b, __local mps_acc* sa, __local mps_acc
 #endif
 
 inline mps_acc rowTimes(const int i, __global const int* rowStart, __global const int* column,
-                      __global const REAL* value, __global const mps_acc* x)
-{
+                        __global const REAL* value, __global const mps_acc* x) {
     mps_acc sum = 0;
     for (int e = rowStart[i]; e < rowStart[i + 1]; ++e) sum += value[e] * x[column[e]];
     return sum;
 }
 
 __kernel void jacobiInverse(const int n, __global const int* diagonalAt, __global const REAL* value,
-                            const int precondition, __global mps_acc* inverseDiagonal)
-{
+                            const int precondition, __global mps_acc* inverseDiagonal) {
     const int i = get_global_id(0);
     if (i < n) inverseDiagonal[i] = precondition ? 1 / (mps_acc)value[diagonalAt[i]] : 1;
 }
 
 /* r = b - A x; partials r.r and b.b. */
-__kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1)))
-void residual(const int n, __global const int* rowStart, __global const int* column, __global const REAL* value,
-              __global const mps_acc* x, __global const mps_acc* b, __global mps_acc* r, __global mps_acc* partial)
-{
+__kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1))) void residual(
+    const int n, __global const int* rowStart, __global const int* column, __global const REAL* value,
+    __global const mps_acc* x, __global const mps_acc* b, __global mps_acc* r, __global mps_acc* partial) {
     __local mps_acc sa[WORK_GROUP], sb[WORK_GROUP];
     const int i = get_global_id(0);
     mps_acc rr = 0, bb = 0;
@@ -92,10 +88,9 @@ void residual(const int n, __global const int* rowStart, __global const int* col
 #ifndef ROW_LANES
 #define ROW_LANES 1
 #endif
-__kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1)))
-void multiply(const int n, __global const int* rowStart, __global const int* column, __global const REAL* value,
-              __global const mps_acc* x, __global mps_acc* y, __global const mps_acc* a, __global mps_acc* partial)
-{
+__kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1))) void multiply(
+    const int n, __global const int* rowStart, __global const int* column, __global const REAL* value,
+    __global const mps_acc* x, __global mps_acc* y, __global const mps_acc* a, __global mps_acc* partial) {
     __local mps_acc sa[WORK_GROUP], sb[WORK_GROUP];
     const int lid = get_local_id(0);
     mps_acc ay = 0, yy = 0;
@@ -114,7 +109,8 @@ void multiply(const int n, __global const int* rowStart, __global const int* col
         const int i = first + lid / ROW_LANES;
         mps_acc sum = 0;
         if (i < n)
-            for (int e = rowStart[i] + lane; e < rowStart[i + 1]; e += ROW_LANES) sum += value[e] * x[column[e]];
+            for (int e = rowStart[i] + lane; e < rowStart[i + 1]; e += ROW_LANES)
+                sum += value[e] * x[column[e]];
         sa[lid] = sum;
         barrier(CLK_LOCAL_MEM_FENCE);
         for (int stride = ROW_LANES / 2; stride > 0; stride >>= 1) {
@@ -134,10 +130,9 @@ void multiply(const int n, __global const int* rowStart, __global const int* col
 }
 
 /* z = M^-1 r, partials r.z and r.r (the start of CG). */
-__kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1)))
-void precondition(const int n, __global const mps_acc* r, __global const mps_acc* inverseDiagonal, __global mps_acc* z,
-                  __global mps_acc* partial)
-{
+__kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1))) void precondition(
+    const int n, __global const mps_acc* r, __global const mps_acc* inverseDiagonal, __global mps_acc* z,
+    __global mps_acc* partial) {
     __local mps_acc sa[WORK_GROUP], sb[WORK_GROUP];
     const int i = get_global_id(0);
     mps_acc rz = 0, rr = 0;
@@ -150,18 +145,16 @@ void precondition(const int n, __global const mps_acc* r, __global const mps_acc
     groupSums(rz, rr, sa, sb, partial);
 }
 
-__kernel void copyVector(const int n, __global const mps_acc* from, __global mps_acc* to)
-{
+__kernel void copyVector(const int n, __global const mps_acc* from, __global mps_acc* to) {
     const int i = get_global_id(0);
     if (i < n) to[i] = from[i];
 }
 
 /* CG: x += alpha p, r -= alpha q, z = M^-1 r; partials r.z and r.r. */
-__kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1)))
-void cgUpdate(const int n, __global const mps_acc* scalars, __global const mps_acc* p, __global const mps_acc* q,
-              __global const mps_acc* inverseDiagonal, __global mps_acc* x, __global mps_acc* r, __global mps_acc* z,
-              __global mps_acc* partial)
-{
+__kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1))) void cgUpdate(
+    const int n, __global const mps_acc* scalars, __global const mps_acc* p, __global const mps_acc* q,
+    __global const mps_acc* inverseDiagonal, __global mps_acc* x, __global mps_acc* r, __global mps_acc* z,
+    __global mps_acc* partial) {
     __local mps_acc sa[WORK_GROUP], sb[WORK_GROUP];
     const int i = get_global_id(0);
     mps_acc rz = 0, rr = 0;
@@ -179,17 +172,16 @@ void cgUpdate(const int n, __global const mps_acc* scalars, __global const mps_a
 }
 
 /* CG: p = z + beta p. */
-__kernel void cgDirection(const int n, __global const mps_acc* scalars, __global const mps_acc* z, __global mps_acc* p)
-{
+__kernel void cgDirection(const int n, __global const mps_acc* scalars, __global const mps_acc* z,
+                          __global mps_acc* p) {
     const int i = get_global_id(0);
     if (i < n) p[i] = z[i] + scalars[S_BETA] * p[i];
 }
 
 /* BiCGSTAB: p = r + beta (p - omega v), y = M^-1 p. */
 __kernel void bicgDirection(const int n, __global const mps_acc* scalars, __global const mps_acc* r,
-                            __global const mps_acc* v, __global const mps_acc* inverseDiagonal, __global mps_acc* p,
-                            __global mps_acc* y)
-{
+                            __global const mps_acc* v, __global const mps_acc* inverseDiagonal,
+                            __global mps_acc* p, __global mps_acc* y) {
     const int i = get_global_id(0);
     if (i >= n) return;
     const mps_acc pi = r[i] + scalars[S_BETA] * (p[i] - scalars[S_OMEGA] * v[i]);
@@ -199,9 +191,8 @@ __kernel void bicgDirection(const int n, __global const mps_acc* scalars, __glob
 
 /* BiCGSTAB: s = r - alpha v, z = M^-1 s. */
 __kernel void bicgHalfStep(const int n, __global const mps_acc* scalars, __global const mps_acc* r,
-                           __global const mps_acc* v, __global const mps_acc* inverseDiagonal, __global mps_acc* s,
-                           __global mps_acc* z)
-{
+                           __global const mps_acc* v, __global const mps_acc* inverseDiagonal,
+                           __global mps_acc* s, __global mps_acc* z) {
     const int i = get_global_id(0);
     if (i >= n) return;
     const mps_acc si = r[i] - scalars[S_ALPHA] * v[i];
@@ -210,11 +201,10 @@ __kernel void bicgHalfStep(const int n, __global const mps_acc* scalars, __globa
 }
 
 /* BiCGSTAB: x += alpha y + omega z, r = s - omega t; partials r0.r and r.r. */
-__kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1)))
-void bicgUpdate(const int n, __global const mps_acc* scalars, __global const mps_acc* y, __global const mps_acc* z,
-                __global const mps_acc* s, __global const mps_acc* t, __global const mps_acc* r0, __global mps_acc* x,
-                __global mps_acc* r, __global mps_acc* partial)
-{
+__kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1))) void bicgUpdate(
+    const int n, __global const mps_acc* scalars, __global const mps_acc* y, __global const mps_acc* z,
+    __global const mps_acc* s, __global const mps_acc* t, __global const mps_acc* r0, __global mps_acc* x,
+    __global mps_acc* r, __global mps_acc* partial) {
     __local mps_acc sa[WORK_GROUP], sb[WORK_GROUP];
     const int i = get_global_id(0);
     mps_acc r0r = 0, rr = 0;
@@ -230,42 +220,42 @@ void bicgUpdate(const int n, __global const mps_acc* scalars, __global const mps
 }
 
 /* The scalars from the two sums (a, b) of an operation. */
-inline void updateScalars(const mps_acc a, const mps_acc b, const int operation, __global mps_acc* scalars)
-{
+inline void updateScalars(const mps_acc a, const mps_acc b, const int operation, __global mps_acc* scalars) {
     switch (operation) {
-    case OP_RESIDUAL:
-        scalars[S_RR] = a;
-        scalars[S_BB] = b;
-        scalars[S_RHO] = a;
-        scalars[S_ALPHA] = 1;
-        scalars[S_OMEGA] = 1;
-        scalars[S_BETA] = 0;
-        break;
-    case OP_CG_START:
-        scalars[S_RZ] = a;
-        scalars[S_RR] = b;
-        break;
-    case OP_CG_ALPHA:
-        scalars[S_ALPHA] = a != 0 ? scalars[S_RZ] / a : 0;
-        break;
-    case OP_CG_BETA:
-        scalars[S_BETA] = scalars[S_RZ] != 0 ? a / scalars[S_RZ] : 0;
-        scalars[S_RZ] = a;
-        scalars[S_RR] = b;
-        break;
-    case OP_BICG_ALPHA:
-        scalars[S_ALPHA] = a != 0 ? scalars[S_RHO] / a : 0;
-        break;
-    case OP_BICG_OMEGA:
-        scalars[S_OMEGA] = b > 0 ? a / b : 0;
-        break;
-    case OP_BICG_RHO:
-        /* beta for the next direction from rho' = r0.r */
-        scalars[S_BETA] = scalars[S_RHO] != 0 && scalars[S_OMEGA] != 0
-                              ? (a / scalars[S_RHO]) * (scalars[S_ALPHA] / scalars[S_OMEGA]) : 0;
-        scalars[S_RHO] = a;
-        scalars[S_RR] = b;
-        break;
+        case OP_RESIDUAL:
+            scalars[S_RR] = a;
+            scalars[S_BB] = b;
+            scalars[S_RHO] = a;
+            scalars[S_ALPHA] = 1;
+            scalars[S_OMEGA] = 1;
+            scalars[S_BETA] = 0;
+            break;
+        case OP_CG_START:
+            scalars[S_RZ] = a;
+            scalars[S_RR] = b;
+            break;
+        case OP_CG_ALPHA:
+            scalars[S_ALPHA] = a != 0 ? scalars[S_RZ] / a : 0;
+            break;
+        case OP_CG_BETA:
+            scalars[S_BETA] = scalars[S_RZ] != 0 ? a / scalars[S_RZ] : 0;
+            scalars[S_RZ] = a;
+            scalars[S_RR] = b;
+            break;
+        case OP_BICG_ALPHA:
+            scalars[S_ALPHA] = a != 0 ? scalars[S_RHO] / a : 0;
+            break;
+        case OP_BICG_OMEGA:
+            scalars[S_OMEGA] = b > 0 ? a / b : 0;
+            break;
+        case OP_BICG_RHO:
+            /* beta for the next direction from rho' = r0.r */
+            scalars[S_BETA] = scalars[S_RHO] != 0 && scalars[S_OMEGA] != 0
+                                  ? (a / scalars[S_RHO]) * (scalars[S_ALPHA] / scalars[S_OMEGA])
+                                  : 0;
+            scalars[S_RHO] = a;
+            scalars[S_RR] = b;
+            break;
     }
 }
 
@@ -274,8 +264,7 @@ inline void updateScalars(const mps_acc a, const mps_acc b, const int operation,
  * scalars (a barrier tree would cost more passes over the work-group than
  * the sum). Four sums in turn, so that the additions do not wait on each other. */
 inline void reduceSerially(const int groups, __global const mps_acc* partial, const int operation,
-                           __global mps_acc* scalars)
-{
+                           __global mps_acc* scalars) {
     mps_acc a4[4] = {0, 0, 0, 0}, b4[4] = {0, 0, 0, 0};
     int g = 0;
     for (; g + 4 <= groups; g += 4)
@@ -297,16 +286,15 @@ inline void reduceSerially(const int groups, __global const mps_acc* partial, co
  * go to four accumulators in turn, so that the additions do not wait on
  * each other. */
 __kernel void reduceScalars(const int groups, __global const mps_acc* partial, const int operation,
-                            __global mps_acc* scalars)
-{
+                            __global mps_acc* scalars) {
     if (get_global_id(0) == 0) reduceSerially(groups, partial, operation, scalars);
 }
 
 /* BiCGSTAB: alpha, then s = r - alpha v, z = M^-1 s. */
 __kernel void bicgAlphaHalfStep(const int n, const int groups, __global const mps_acc* partial,
-                                __global mps_acc* scalars, __global const mps_acc* r, __global const mps_acc* v,
-                                __global const mps_acc* inverseDiagonal, __global mps_acc* s, __global mps_acc* z)
-{
+                                __global mps_acc* scalars, __global const mps_acc* r,
+                                __global const mps_acc* v, __global const mps_acc* inverseDiagonal,
+                                __global mps_acc* s, __global mps_acc* z) {
     if (get_global_id(0) != 0) return;
     reduceSerially(groups, partial, OP_BICG_ALPHA, scalars);
     const mps_acc alpha = scalars[S_ALPHA];
@@ -320,11 +308,12 @@ __kernel void bicgAlphaHalfStep(const int n, const int groups, __global const mp
 /* BiCGSTAB: omega; x += alpha y + omega z, r = s - omega t; rho and beta from
  * r0.r and r.r; then the next direction p = r + beta (p - omega v), y' = M^-1 p. */
 __kernel void bicgUpdateDirection(const int n, const int groups, __global const mps_acc* partial,
-                                  __global mps_acc* scalars, __global const mps_acc* y, __global const mps_acc* z,
-                                  __global const mps_acc* s, __global const mps_acc* t, __global const mps_acc* r0,
+                                  __global mps_acc* scalars, __global const mps_acc* y,
+                                  __global const mps_acc* z, __global const mps_acc* s,
+                                  __global const mps_acc* t, __global const mps_acc* r0,
                                   __global const mps_acc* v, __global const mps_acc* inverseDiagonal,
-                                  __global mps_acc* x, __global mps_acc* r, __global mps_acc* p, __global mps_acc* yNext)
-{
+                                  __global mps_acc* x, __global mps_acc* r, __global mps_acc* p,
+                                  __global mps_acc* yNext) {
     if (get_global_id(0) != 0) return;
     reduceSerially(groups, partial, OP_BICG_OMEGA, scalars);
     const mps_acc alpha = scalars[S_ALPHA], omega = scalars[S_OMEGA];
@@ -336,7 +325,8 @@ __kernel void bicgUpdateDirection(const int n, const int groups, __global const 
         r0r[i & 3] += r0[i] * ri;
         rr[i & 3] += ri * ri;
     }
-    updateScalars((r0r[0] + r0r[1]) + (r0r[2] + r0r[3]), (rr[0] + rr[1]) + (rr[2] + rr[3]), OP_BICG_RHO, scalars);
+    updateScalars((r0r[0] + r0r[1]) + (r0r[2] + r0r[3]), (rr[0] + rr[1]) + (rr[2] + rr[3]), OP_BICG_RHO,
+                  scalars);
     const mps_acc beta = scalars[S_BETA];
     for (int i = 0; i < n; ++i) {
         const mps_acc pi = r[i] + beta * (p[i] - omega * v[i]);
@@ -348,9 +338,8 @@ __kernel void bicgUpdateDirection(const int n, const int groups, __global const 
 /* CG: alpha; x += alpha p, r -= alpha q, z = M^-1 r; beta from r.z; p = z + beta p. */
 __kernel void cgUpdateDirection(const int n, const int groups, __global const mps_acc* partial,
                                 __global mps_acc* scalars, __global const mps_acc* q,
-                                __global const mps_acc* inverseDiagonal, __global mps_acc* x, __global mps_acc* r,
-                                __global mps_acc* z, __global mps_acc* p)
-{
+                                __global const mps_acc* inverseDiagonal, __global mps_acc* x,
+                                __global mps_acc* r, __global mps_acc* z, __global mps_acc* p) {
     if (get_global_id(0) != 0) return;
     reduceSerially(groups, partial, OP_CG_ALPHA, scalars);
     const mps_acc alpha = scalars[S_ALPHA];
@@ -370,9 +359,8 @@ __kernel void cgUpdateDirection(const int n, const int groups, __global const mp
 }
 #else
 /* One work-group: adds the partial sums of `groups` work-groups and updates the scalars. */
-__kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1)))
-void reduceScalars(const int groups, __global const mps_acc* partial, const int operation, __global mps_acc* scalars)
-{
+__kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1))) void reduceScalars(
+    const int groups, __global const mps_acc* partial, const int operation, __global mps_acc* scalars) {
     __local mps_acc sa[WORK_GROUP], sb[WORK_GROUP];
     const int lid = get_local_id(0);
     mps_acc a = 0, b = 0;
@@ -386,14 +374,12 @@ void reduceScalars(const int groups, __global const mps_acc* partial, const int 
 #endif
 
 /* The particle array (REAL) to the solver's precision and back. */
-__kernel void toSolver(const int n, __global const REAL* from, __global mps_acc* to)
-{
+__kernel void toSolver(const int n, __global const REAL* from, __global mps_acc* to) {
     const int i = get_global_id(0);
     if (i < n) to[i] = from[i];
 }
 
-__kernel void fromSolver(const int n, __global const mps_acc* from, __global REAL* to)
-{
+__kernel void fromSolver(const int n, __global const mps_acc* from, __global REAL* to) {
     const int i = get_global_id(0);
     if (i < n) to[i] = (REAL)from[i];
 }
@@ -401,8 +387,7 @@ __kernel void fromSolver(const int n, __global const mps_acc* from, __global REA
 /* BiCGSTAB: takes back the last x += alpha y + omega z, for the iteration
  * the host runs past convergence while it waits for the residual. */
 __kernel void bicgUndo(const int n, __global const mps_acc* scalars, __global const mps_acc* y,
-                       __global const mps_acc* z, __global mps_acc* x)
-{
+                       __global const mps_acc* z, __global mps_acc* x) {
     const int i = get_global_id(0);
     if (i < n) x[i] -= scalars[S_ALPHA] * y[i] + scalars[S_OMEGA] * z[i];
 }

@@ -9,21 +9,19 @@
 /* The explicit step (formulas/Viscosity.h, Kinematics.h): fluid
  * u* = u + dt (nu lap u + g), r* = r + dt u*; walls and dummies to their
  * prescribed motion. Reads the start-of-step arrays, writes the *Next ones. */
-__kernel void explicitStep(const int count,
-                           __global const REAL* x, __global const REAL* y, __global const REAL* z,
-                           __global const REAL* u, __global const REAL* v, __global const REAL* w,
-                           __global const int* type,
+__kernel void explicitStep(const int count, __global const REAL* x, __global const REAL* y,
+                           __global const REAL* z, __global const REAL* u, __global const REAL* v,
+                           __global const REAL* w, __global const int* type,
 #ifdef HAS_MOTION
-                           __global const int* motion,
-                           __global const REAL* homeX, __global const REAL* homeY, __global const REAL* homeZ,
+                           __global const int* motion, __global const REAL* homeX, __global const REAL* homeY,
+                           __global const REAL* homeZ,
                            __global const REAL* motionState, /* per motion: offset xyz, velocity xyz */
 #endif
                            GRID_PARAMS, const REAL dt, const REAL gx, const REAL gy, const REAL gz,
                            const REAL viscosity, /* mps_viscosity_coefficient */
-                           const REAL reLaplacian,
-                           __global REAL* xNext, __global REAL* yNext, __global REAL* zNext,
-                           __global REAL* uNext, __global REAL* vNext, __global REAL* wNext)
-{
+                           const REAL reLaplacian, __global REAL* xNext, __global REAL* yNext,
+                           __global REAL* zNext, __global REAL* uNext, __global REAL* vNext,
+                           __global REAL* wNext) {
     const int i = get_global_id(0);
     if (i >= count) return;
     REAL xi = x[i], yi = y[i], zi = z[i], ui = u[i], vi = v[i], wi = w[i];
@@ -54,21 +52,23 @@ __kernel void explicitStep(const int count,
         wi = m[5];
     }
 #endif
-    xNext[i] = xi; yNext[i] = yi; zNext[i] = zi;
-    uNext[i] = ui; vNext[i] = vi; wNext[i] = wi;
+    xNext[i] = xi;
+    yNext[i] = yi;
+    zNext[i] = zi;
+    uNext[i] = ui;
+    vNext[i] = vi;
+    wNext[i] = wi;
 }
 
 #ifdef HAS_COLLISION
 /* Collision (formulas/Collision.h): the velocity change of each fluid
  * particle from the velocities before any collision; applyVelocityChange
  * adds it. */
-__kernel void collide(const int count,
-                      __global const REAL* x, __global const REAL* y, __global const REAL* z,
+__kernel void collide(const int count, __global const REAL* x, __global const REAL* y, __global const REAL* z,
                       __global const REAL* u, __global const REAL* v, __global const REAL* w,
-                      __global const int* type, GRID_PARAMS,
-                      const REAL distance, const REAL massShare, /* mps_collision_mass_share */
-                      __global REAL* du, __global REAL* dv, __global REAL* dw)
-{
+                      __global const int* type, GRID_PARAMS, const REAL distance,
+                      const REAL massShare, /* mps_collision_mass_share */
+                      __global REAL* du, __global REAL* dv, __global REAL* dw) {
     const int i = get_global_id(0);
     if (i >= count) return;
     REAL change[3] = {0, 0, 0};
@@ -87,29 +87,31 @@ __kernel void collide(const int count,
     dw[i] = change[2];
 }
 
-__kernel void applyVelocityChange(const int count, const REAL dt,
-                                  __global const REAL* du, __global const REAL* dv, __global const REAL* dw,
-                                  __global REAL* x, __global REAL* y, __global REAL* z,
-                                  __global REAL* u, __global REAL* v, __global REAL* w)
-{
+__kernel void applyVelocityChange(const int count, const REAL dt, __global const REAL* du,
+                                  __global const REAL* dv, __global const REAL* dw, __global REAL* x,
+                                  __global REAL* y, __global REAL* z, __global REAL* u, __global REAL* v,
+                                  __global REAL* w) {
     const int i = get_global_id(0);
     if (i >= count) return;
     REAL xi = x[i], yi = y[i], zi = z[i], ui = u[i], vi = v[i], wi = w[i];
     mps_change_velocity(&xi, &ui, dt, du[i]);
     mps_change_velocity(&yi, &vi, dt, dv[i]);
     mps_change_velocity(&zi, &wi, dt, dw[i]);
-    x[i] = xi; y[i] = yi; z[i] = zi;
-    u[i] = ui; v[i] = vi; w[i] = wi;
+    x[i] = xi;
+    y[i] = yi;
+    z[i] = zi;
+    u[i] = ui;
+    v[i] = vi;
+    w[i] = wi;
 }
 #endif
 
 /* Number density n* and the surface flag (formulas/SurfaceDetection.h). */
 __kernel void numberDensity(const int count, __global const REAL* x, __global const REAL* y,
-                            __global const REAL* z, __global const int* type, GRID_PARAMS,
-                            const REAL re, const REAL n0, const REAL beta,
+                            __global const REAL* z, __global const int* type, GRID_PARAMS, const REAL re,
+                            const REAL n0, const REAL beta,
                             const REAL asymmetryThreshold, /* mps_asymmetry_threshold */
-                            __global REAL* nStar, __global int* surface)
-{
+                            __global REAL* nStar, __global int* surface) {
     const int i = get_global_id(0);
     if (i >= count) return;
     const REAL xi = x[i], yi = y[i], zi = z[i], re2 = re * re;
@@ -134,8 +136,7 @@ __kernel void pressureSource(const int count, __global const REAL* x, __global c
                              const REAL divergenceFactor, /* mps_divergence_source_factor */
                              const REAL gamma, const REAL reGradient,
                              const REAL gradientScale, /* mps_gradient_scale */
-                             __global REAL* source)
-{
+                             __global REAL* source) {
     const int i = get_global_id(0);
     if (i >= count) return;
     mps_acc sum = 0;
@@ -150,27 +151,25 @@ __kernel void pressureSource(const int count, __global const REAL* x, __global c
             mps_divergence_add(&sum, KERNEL, reGradient, r2, dx, dy, dz, u[j] - ui, v[j] - vi, w[j] - wi);
         END_EACH_NEIGHBOUR
     }
-    source[i] = mps_pressure_source(PRESSURE_SOURCE, type[i], nStar[i], n0, densityFactor, divergenceFactor, gamma,
-                                    mps_velocity_divergence(gradientScale, sum));
+    source[i] = mps_pressure_source(PRESSURE_SOURCE, type[i], nStar[i], n0, densityFactor, divergenceFactor,
+                                    gamma, mps_velocity_divergence(gradientScale, sum));
 }
 
-__kernel void clampNegative(const int count, __global REAL* p)
-{
+__kernel void clampNegative(const int count, __global REAL* p) {
     const int i = get_global_id(0);
     if (i < count && p[i] < 0) p[i] = 0;
 }
 
 /* Pressure-gradient correction (formulas/PressureGradient.h): writes the
  * corrected positions and velocities to the *Next arrays. */
-__kernel void correctByPressure(const int count,
-                                __global const REAL* x, __global const REAL* y, __global const REAL* z,
-                                __global const REAL* u, __global const REAL* v, __global const REAL* w,
-                                __global const REAL* p, __global const int* type, GRID_PARAMS,
-                                const REAL reGradient, const REAL gradientScale, /* mps_gradient_scale */
-                                const REAL rho, const REAL dt,
-                                __global REAL* xNext, __global REAL* yNext, __global REAL* zNext,
-                                __global REAL* uNext, __global REAL* vNext, __global REAL* wNext)
-{
+__kernel void correctByPressure(const int count, __global const REAL* x, __global const REAL* y,
+                                __global const REAL* z, __global const REAL* u, __global const REAL* v,
+                                __global const REAL* w, __global const REAL* p, __global const int* type,
+                                GRID_PARAMS, const REAL reGradient,
+                                const REAL gradientScale, /* mps_gradient_scale */
+                                const REAL rho, const REAL dt, __global REAL* xNext, __global REAL* yNext,
+                                __global REAL* zNext, __global REAL* uNext, __global REAL* vNext,
+                                __global REAL* wNext) {
     const int i = get_global_id(0);
     if (i >= count) return;
     REAL xi = x[i], yi = y[i], zi = z[i], ui = u[i], vi = v[i], wi = w[i];
@@ -198,6 +197,10 @@ __kernel void correctByPressure(const int count,
         mps_change_velocity(&yi, &vi, dt, mps_velocity_correction(dt, rho, gradient[1]));
         mps_change_velocity(&zi, &wi, dt, mps_velocity_correction(dt, rho, gradient[2]));
     }
-    xNext[i] = xi; yNext[i] = yi; zNext[i] = zi;
-    uNext[i] = ui; vNext[i] = vi; wNext[i] = wi;
+    xNext[i] = xi;
+    yNext[i] = yi;
+    zNext[i] = zi;
+    uNext[i] = ui;
+    vNext[i] = vi;
+    wNext[i] = wi;
 }

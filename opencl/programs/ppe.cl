@@ -6,13 +6,12 @@
  * Columns come out ascending: neighbours are visited in cell order and the
  * arrays are sorted by cell. */
 
-__kernel void rowCounts(const int count, __global const REAL* x, __global const REAL* y, __global const REAL* z,
-                        __global const int* type, __global const int* surface, GRID_PARAMS,
-                        const REAL reLaplacian, __global int* rowCount)
-{
+__kernel void rowCounts(const int count, __global const REAL* x, __global const REAL* y,
+                        __global const REAL* z, __global const int* type, __global const int* surface,
+                        GRID_PARAMS, const REAL reLaplacian, __global int* rowCount) {
     const int i = get_global_id(0);
     if (i >= count) return;
-    int entries = 1;  /* the diagonal */
+    int entries = 1; /* the diagonal */
     if (mps_in_equation(type[i], surface[i])) {
         const REAL xi = x[i], yi = y[i], zi = z[i], re2 = reLaplacian * reLaplacian;
         FOR_EACH_NEIGHBOUR(xi, yi, zi, j)
@@ -24,13 +23,13 @@ __kernel void rowCounts(const int count, __global const REAL* x, __global const 
     rowCount[i] = entries;
 }
 
-__kernel void fillRows(const int count, __global const REAL* x, __global const REAL* y, __global const REAL* z,
-                       __global const int* type, __global const int* surface, GRID_PARAMS,
-                       const REAL reLaplacian, const REAL coefficient, /* mps_laplacian_coefficient */
-                       __global const REAL* source, __global const int* rowStart,
-                       __global int* column, __global REAL* value, __global int* diagonalAt,
-                       __global REAL* rhs, __global int* equationRow)
-{
+__kernel void fillRows(const int count, __global const REAL* x, __global const REAL* y,
+                       __global const REAL* z, __global const int* type, __global const int* surface,
+                       GRID_PARAMS, const REAL reLaplacian,
+                       const REAL coefficient, /* mps_laplacian_coefficient */
+                       __global const REAL* source, __global const int* rowStart, __global int* column,
+                       __global REAL* value, __global int* diagonalAt, __global REAL* rhs,
+                       __global int* equationRow) {
     const int i = get_global_id(0);
     if (i >= count) return;
     int e = rowStart[i];
@@ -72,8 +71,8 @@ __kernel void fillRows(const int count, __global const REAL* x, __global const R
 
 /* A row is connected to the surface if it touches a surface particle. */
 __kernel void seedReached(const int count, __global const int* rowStart, __global const REAL* value,
-                          __global const int* diagonalAt, __global const int* equationRow, __global int* reached)
-{
+                          __global const int* diagonalAt, __global const int* equationRow,
+                          __global int* reached) {
     const int i = get_global_id(0);
     if (i >= count) return;
     if (!equationRow[i]) {
@@ -89,8 +88,7 @@ __kernel void seedReached(const int count, __global const int* rowStart, __globa
 
 /* One sweep of the reach through the matrix graph; races only ever write 1. */
 __kernel void spreadReached(const int count, __global const int* rowStart, __global const int* column,
-                            __global int* reached, __global int* changed)
-{
+                            __global int* reached, __global int* changed) {
     const int i = get_global_id(0);
     if (i >= count || reached[i]) return;
     for (int e = rowStart[i]; e < rowStart[i + 1]; ++e)
@@ -102,8 +100,7 @@ __kernel void spreadReached(const int count, __global const int* rowStart, __glo
 }
 
 __kernel void doubleUnreached(const int count, __global const int* reached, __global const int* diagonalAt,
-                              __global REAL* value, __global int* unreachedRows)
-{
+                              __global REAL* value, __global int* unreachedRows) {
     const int i = get_global_id(0);
     if (i >= count || reached[i]) return;
     value[diagonalAt[i]] *= MPS_UNCONNECTED_DIAGONAL_FACTOR;

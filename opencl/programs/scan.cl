@@ -5,8 +5,7 @@
  * over the whole array is cheaper than the levels' launches. */
 
 #ifdef PARTIAL_PER_ITEM
-__kernel void scanSerially(const int n, __global const int* in, __global int* out)
-{
+__kernel void scanSerially(const int n, __global const int* in, __global int* out) {
     if (get_global_id(0) != 0) return;
     int sum = 0;
     for (int i = 0; i < n; ++i) {
@@ -17,15 +16,16 @@ __kernel void scanSerially(const int n, __global const int* in, __global int* ou
 }
 #endif
 
-__kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1)))
-void scanBlocks(const int n, __global const int* in, __global int* out, __global int* blockSums)
-{
+__kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1))) void scanBlocks(const int n,
+                                                                                 __global const int* in,
+                                                                                 __global int* out,
+                                                                                 __global int* blockSums) {
     __local int partial[WORK_GROUP];
     const int i = get_global_id(0), lid = get_local_id(0);
     const int value = i < n ? in[i] : 0;
     partial[lid] = value;
     barrier(CLK_LOCAL_MEM_FENCE);
-    for (int offset = 1; offset < WORK_GROUP; offset <<= 1) {  /* Hillis-Steele, inclusive */
+    for (int offset = 1; offset < WORK_GROUP; offset <<= 1) { /* Hillis-Steele, inclusive */
         const int add = lid >= offset ? partial[lid - offset] : 0;
         barrier(CLK_LOCAL_MEM_FENCE);
         partial[lid] += add;
@@ -35,8 +35,7 @@ void scanBlocks(const int n, __global const int* in, __global int* out, __global
     if (lid == WORK_GROUP - 1) blockSums[get_group_id(0)] = partial[lid];
 }
 
-__kernel void addBlockSums(const int n, __global int* out, __global const int* scannedBlockSums)
-{
+__kernel void addBlockSums(const int n, __global int* out, __global const int* scannedBlockSums) {
     const int i = get_global_id(0);
     if (i < n) out[i] += scannedBlockSums[get_group_id(0)];
 }

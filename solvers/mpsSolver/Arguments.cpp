@@ -6,8 +6,8 @@ namespace mps {
 
 namespace {
 
-const std::vector<std::string> flags = {"-case", "-backend", "-device", "-platform", "-precision",
-                                        "-endTime", "-listDevices", "-help"};
+const std::vector<std::string> flags = {"-case",      "-backend", "-device",      "-platform",
+                                        "-precision", "-endTime", "-listDevices", "-help"};
 
 std::string choice(const std::string& flag, const std::string& value, const std::vector<std::string>& valid) {
     for (const auto& v : valid)

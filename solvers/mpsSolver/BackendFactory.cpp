@@ -21,7 +21,8 @@ std::unique_ptr<Backend> makeBackend(const Case& c, const StepConstants& constan
     return makeOpenClBackend(b, constants, features, log);
 #else
     (void)log;
-    throw std::runtime_error("this mpsSolver is built without OpenCL (MPS_WITH_OPENCL=OFF); valid backend: cpu");
+    throw std::runtime_error(
+        "this mpsSolver is built without OpenCL (MPS_WITH_OPENCL=OFF); valid backend: cpu");
 #endif
 }
 

@@ -27,6 +27,6 @@ int main(int argc, char** argv) {
         queue.finish();
         best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     }
-    std::printf("%s: copy of 1 GiB in %.3f ms: %.2f TB/s (read + write)\n", mps::deviceName(choice.device).c_str(),
-                best * 1e3, 2.0 * bytes / best / 1e12);
+    std::printf("%s: copy of 1 GiB in %.3f ms: %.2f TB/s (read + write)\n",
+                mps::deviceName(choice.device).c_str(), best * 1e3, 2.0 * bytes / best / 1e12);
 }

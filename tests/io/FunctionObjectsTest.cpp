@@ -7,8 +7,8 @@
 
 #include "TestCase.hpp"
 #include "case/Case.hpp"
-#include "run/FunctionObjects.hpp"
 #include "particles/ParticleGenerator.hpp"
+#include "run/FunctionObjects.hpp"
 
 using namespace mps;
 
@@ -33,7 +33,8 @@ struct Hydrostatic {
 }  // namespace
 
 TEST(Probes, KernelWeightedMeanOfALinearFieldIsExactAtALatticeCentre) {
-    Hydrostatic h("probe-values", "pr { type probes; fields (p); probeLocations ((0.045 0.025 0) (0.5 0.5 0)); }\n");
+    Hydrostatic h("probe-values",
+                  "pr { type probes; fields (p); probeLocations ((0.045 0.025 0) (0.5 0.5 0)); }\n");
     auto values = probePressures(h.c, h.c.control.functions[0], h.sampler);
     ASSERT_EQ(values.size(), 2u);
     // Symmetric neighbours of a lattice point: the mean of a linear field is its value there.
@@ -42,8 +43,11 @@ TEST(Probes, KernelWeightedMeanOfALinearFieldIsExactAtALatticeCentre) {
 }
 
 TEST(Probes, WallParticlesCountDummiesDoNot) {
-    Hydrostatic h("probe-walls", "pr { type probes; fields (p); probeLocations ((-0.015 0.02 0) (-0.035 0.02 0)); radius 0.012; }\n");
-    for (std::size_t i = 0; i < h.p.size(); ++i) h.p.p[i] = h.p.type[i] == 1 ? 7.0 : (h.p.type[i] == 2 ? 1e6 : 0.0);
+    Hydrostatic h(
+        "probe-walls",
+        "pr { type probes; fields (p); probeLocations ((-0.015 0.02 0) (-0.035 0.02 0)); radius 0.012; }\n");
+    for (std::size_t i = 0; i < h.p.size(); ++i)
+        h.p.p[i] = h.p.type[i] == 1 ? 7.0 : (h.p.type[i] == 2 ? 1e6 : 0.0);
     auto values = probePressures(h.c, h.c.control.functions[0], h.sampler);
     // Within 0.012 of x = -0.015 lie the wall columns -0.005 and -0.015 and the dummy column -0.025.
     EXPECT_NEAR(values[0], 7.0, 1e-12);
@@ -65,8 +69,9 @@ TEST(Elevation, TopOfTheContinuousColumn) {
 }
 
 TEST(FunctionObjects, FilesUseTheProbesFormat) {
-    Hydrostatic h("probe-file", "pr { type probes; fields (p); probeLocations ((0.045 0.025 0) (0.5 0.5 0)); }\n"
-                                "lvl { type elevation; locations ((0.045 0)); }\n");
+    Hydrostatic h("probe-file",
+                  "pr { type probes; fields (p); probeLocations ((0.045 0.025 0) (0.5 0.5 0)); }\n"
+                  "lvl { type elevation; locations ((0.045 0)); }\n");
     {
         auto objects = makeFunctionObjects(h.c, 0.25);
         for (auto& f : objects) f->execute(0.25, h.sampler);

@@ -31,17 +31,19 @@ std::vector<std::pair<double, std::string>> pvdFrames(const std::filesystem::pat
     std::vector<std::pair<double, std::string>> frames;
     const std::string text = test::readText(pvd);
     const std::regex dataset(R"re(<DataSet timestep="([^"]+)" group="" part="0" file="([^"]+)"/>)re");
-    for (auto it = std::sregex_iterator(text.begin(), text.end(), dataset); it != std::sregex_iterator(); ++it)
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), dataset); it != std::sregex_iterator();
+         ++it)
         frames.emplace_back(std::stod((*it)[1]), (*it)[2]);
     return frames;
 }
 
 std::map<std::string, std::string> adjustableCase(double endTime) {
     auto files = test::smallCase2D();
-    files["system/controlDict"] = "startFrom latestTime;\nendTime " + std::to_string(endTime) +
-                                  ";\ndeltaT 1e-4;\nadjustTimeStep yes;\nmaxCo 0.05;\n"
-                                  "writeControl runTime;\nwriteInterval 0.004;\nbackend { type cpu; }\n"
-                                  "functions { pr { type probes; fields (p); probeLocations ((0.05 0.02 0)); } }\n";
+    files["system/controlDict"] =
+        "startFrom latestTime;\nendTime " + std::to_string(endTime) +
+        ";\ndeltaT 1e-4;\nadjustTimeStep yes;\nmaxCo 0.05;\n"
+        "writeControl runTime;\nwriteInterval 0.004;\nbackend { type cpu; }\n"
+        "functions { pr { type probes; fields (p); probeLocations ((0.05 0.02 0)); } }\n";
     return files;
 }
 
@@ -74,7 +76,8 @@ TEST(RunOutput, AFallingBlockOfWaterFallsFreely) {
     files["system/particleDict"] =
         "dimensions 2;\nspacing 0.01;\n"
         "regions\n{\n    water { type fluid; shape box; min (0.02 0.3); max (0.08 0.36); }\n"
-        "    tank { type wall; shape container; min (0 0); max (0.1 0.4); wallLayers 2; dummyLayers 2; }\n}\n";
+        "    tank { type wall; shape container; min (0 0); max (0.1 0.4); wallLayers 2; dummyLayers 2; "
+        "}\n}\n";
     auto dir = test::writeCase("run-free-fall", files);
     std::string log;
     ASSERT_EQ(run(dir, &log), Success) << log;
@@ -139,7 +142,8 @@ TEST(RunOutput, RestartContinuesExactlyWhereTheFirstRunStopped) {
     ASSERT_EQ(run(whole), Success);
     auto split = test::writeCase("restart-split", adjustableCase(0.008));
     ASSERT_EQ(run(split), Success);
-    std::ofstream(split / "system/controlDict", std::ios::trunc) << adjustableCase(0.012)["system/controlDict"];
+    std::ofstream(split / "system/controlDict", std::ios::trunc)
+        << adjustableCase(0.012)["system/controlDict"];
     std::string log;
     ASSERT_EQ(run(split, &log), Success);
     EXPECT_NE(log.find("Restarting from"), std::string::npos);
@@ -155,7 +159,8 @@ TEST(RunOutput, RestartContinuesExactlyWhereTheFirstRunStopped) {
         ASSERT_EQ(a.particles.v[i], b.particles.v[i]);
     }
     // The series goes on: the same frames, in the same files, with the same times.
-    EXPECT_EQ(pvdFrames(whole / "VTK/restart-whole.pvd").size(), pvdFrames(split / "VTK/restart-split.pvd").size());
+    EXPECT_EQ(pvdFrames(whole / "VTK/restart-whole.pvd").size(),
+              pvdFrames(split / "VTK/restart-split.pvd").size());
     auto fa = pvdFrames(whole / "VTK/restart-whole.pvd"), fb = pvdFrames(split / "VTK/restart-split.pvd");
     for (std::size_t k = 0; k < fa.size(); ++k) EXPECT_EQ(fa[k].first, fb[k].first);
     // The probe file of the second part starts at the restart time.
@@ -168,7 +173,8 @@ TEST(RunOutput, PurgeWriteKeepsTheNewestRestartStates) {
     auto dir = test::writeCase("run-purge", files);
     ASSERT_EQ(run(dir), Success);
     std::vector<std::string> names;
-    for (const auto& e : std::filesystem::directory_iterator(dir / "restart")) names.push_back(e.path().filename());
+    for (const auto& e : std::filesystem::directory_iterator(dir / "restart"))
+        names.push_back(e.path().filename());
     std::sort(names.begin(), names.end());
     EXPECT_EQ(names, (std::vector<std::string>{"0.008.state", "0.01.state"}));
     EXPECT_EQ(pvdFrames(dir / "VTK/run-purge.pvd").size(), 6u);  // every frame stays
@@ -176,10 +182,12 @@ TEST(RunOutput, PurgeWriteKeepsTheNewestRestartStates) {
 
 TEST(RunOutput, DivergingRunWritesItsLastGoodStateAndFails) {
     auto files = test::smallCase2D();
-    files["system/controlDict"] = "endTime 0.2;\ndeltaT 0.001;\nwriteControl timeStep;\nwriteInterval 1000;\n"
-                                  "backend { type cpu; }\n";
+    files["system/controlDict"] =
+        "endTime 0.2;\ndeltaT 0.001;\nwriteControl timeStep;\nwriteInterval 1000;\n"
+        "backend { type cpu; }\n";
     files["system/particleDict"] =
-        "dimensions 2;\nspacing 0.01;\nregions { water { type fluid; shape box; min (0 0); max (0.1 0.05); } }\n"
+        "dimensions 2;\nspacing 0.01;\nregions { water { type fluid; shape box; min (0 0); max (0.1 0.05); } "
+        "}\n"
         "domain { min (-0.1 -0.01); max (0.2 0.2); }\n";
     auto dir = test::writeCase("run-diverge", files);
     std::string log;

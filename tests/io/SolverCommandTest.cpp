@@ -71,9 +71,10 @@ TEST(SolverCommand, DirectSolverNeedsTheCpuBackend) {
     auto dir = mps::test::writeCase("cli-direct-opencl", files);
     Result r = solver("-case " + dir.string() + " -backend opencl");
     EXPECT_EQ(r.status, 1);
-    EXPECT_NE(r.output.find("system/mpsSolution:1: solver 'direct' (the SuiteSparse reference) runs on the cpu "
-                            "backend only"),
-              std::string::npos)
+    EXPECT_NE(
+        r.output.find("system/mpsSolution:1: solver 'direct' (the SuiteSparse reference) runs on the cpu "
+                      "backend only"),
+        std::string::npos)
         << r.output;
     expectNothingWritten(dir);
 }
@@ -85,7 +86,8 @@ TEST(SolverCommand, UnknownDeviceIsAnErrorBeforeAnyOutput) {
 #ifdef MPS_WITH_OPENCL
     EXPECT_NE(r.output.find("Error: unknown OpenCL device 99; valid: 0"), std::string::npos) << r.output;
 #else
-    EXPECT_NE(r.output.find("Error: this mpsSolver is built without OpenCL (MPS_WITH_OPENCL=OFF); valid backend: cpu"),
+    EXPECT_NE(r.output.find(
+                  "Error: this mpsSolver is built without OpenCL (MPS_WITH_OPENCL=OFF); valid backend: cpu"),
               std::string::npos)
         << r.output;
 #endif

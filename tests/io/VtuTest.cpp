@@ -86,7 +86,8 @@ TEST_P(VtuRoundTrip, EveryArrayReadsBackExactly) {
 #else
     const auto [builtin, binary] = GetParam();
     const Particles p = sampleParticles();
-    auto dir = test::freshDir(std::string("vtu-") + (builtin ? "builtin-" : "vtk-") + (binary ? "binary" : "ascii"));
+    auto dir =
+        test::freshDir(std::string("vtu-") + (builtin ? "builtin-" : "vtk-") + (binary ? "binary" : "ascii"));
     const auto file = dir / "frame.vtu";
     if (builtin)
         writeVtuBuiltin(file, p, binary);

@@ -33,12 +33,14 @@ CaseSetup shakenTank(int dims, const std::string& schemes = "collision { enabled
         "shake { type oscillatingLinear; amplitude (0.02 0 0); omega 12; phase 0; }\n";
     if (dims == 3) {
         files["system/particleDict"] =
-            "dimensions 3;\nspacing 0.01;\nregions {\n water { type fluid; shape box; min (0 0 0); max (0.08 0.06 0.05); }\n"
+            "dimensions 3;\nspacing 0.01;\nregions {\n water { type fluid; shape box; min (0 0 0); max (0.08 "
+            "0.06 0.05); }\n"
             " tank { type wall; shape container; min (0 0 0); max (0.1 0.06 0.1); motion shake; }\n}\n";
         files["constant/g"] = "value (0 0 -9.81);\n";
     } else {
         files["system/particleDict"] =
-            "dimensions 2;\nspacing 0.005;\nregions {\n water { type fluid; shape box; min (0 0); max (0.1 0.05); }\n"
+            "dimensions 2;\nspacing 0.005;\nregions {\n water { type fluid; shape box; min (0 0); max (0.1 "
+            "0.05); }\n"
             " tank { type wall; shape container; min (0 0); max (0.12 0.1); motion shake; }\n}\n";
     }
     return CaseSetup(writeCase("stage-" + std::to_string(dims) + "d", files));
@@ -61,7 +63,8 @@ Particles shaken(const CaseSetup& s) {
                 *position[a] += shake(random);
                 *velocity[a] = speed(random);
             }
-        if (mps_has_pressure(p.type[i])) p.p[i] = 1000 * 9.81 * std::max(0.0, 0.05 - *position[up]) + noise(random);
+        if (mps_has_pressure(p.type[i]))
+            p.p[i] = 1000 * 9.81 * std::max(0.0, 0.05 - *position[up]) + noise(random);
     }
     return p;
 }
@@ -100,7 +103,8 @@ void print(const char* stage, const Difference& d) {
 double largestVelocityChange(const Particles& before, const Particles& after) {
     double most = 0;
     for (std::size_t i = 0; i < before.size(); ++i)
-        most = std::max(most, std::hypot(after.u[i] - before.u[i], after.v[i] - before.v[i], after.w[i] - before.w[i]));
+        most = std::max(
+            most, std::hypot(after.u[i] - before.u[i], after.v[i] - before.v[i], after.w[i] - before.w[i]));
     return most;
 }
 
@@ -126,7 +130,8 @@ TEST(DeviceStage, ExplicitStepMatchesTheReference) {
             const auto [want, got] = both.states(input);
             // Viscosity changed the fluid's velocity more than gravity alone, the motion moved the walls.
             EXPECT_GT(largestVelocityChange(input, want), 2 * 9.81 * dt);
-            const std::size_t wall = std::find(input.motion.begin(), input.motion.end(), 0) - input.motion.begin();
+            const std::size_t wall =
+                std::find(input.motion.begin(), input.motion.end(), 0) - input.motion.begin();
             ASSERT_LT(wall, input.size());
             EXPECT_GT(std::abs(want.x[wall] - input.x[wall]), 0.1 * both.l0);
             const Difference d = compare(want, got, both.l0);
@@ -140,13 +145,15 @@ TEST(DeviceStage, CollisionMatchesTheReference) {
     for (int dims : {2, 3})
         for (const Precision& precision : precisions) {
             SCOPED_TRACE(std::to_string(dims) + "D, " + precision.name);
-            const CaseSetup s = shakenTank(dims, "collision { enabled yes; distance 0.9; coefficient 0.5; }\n");
+            const CaseSetup s =
+                shakenTank(dims, "collision { enabled yes; distance 0.9; coefficient 0.5; }\n");
             const Particles input = shaken(s);
             BothBackends both(s, input, precision.name);
             both.run([&](Backend& b) { b.collide(5e-4); });
             const auto [want, got] = both.states(input);
             int collided = 0;
-            for (std::size_t i = 0; i < input.size(); ++i) collided += want.u[i] != input.u[i] || want.v[i] != input.v[i];
+            for (std::size_t i = 0; i < input.size(); ++i)
+                collided += want.u[i] != input.u[i] || want.v[i] != input.v[i];
             EXPECT_GT(collided, 20);
             const Difference d = compare(want, got, both.l0);
             print("collision", d);
@@ -159,7 +166,8 @@ TEST(DeviceStage, NumberDensityAndSurfaceMatchTheReference) {
     for (const std::string& kernel : kernelChoices().keywords())
         for (const std::string& surface : surfaceDetectionChoices().keywords()) {
             SCOPED_TRACE("kernel " + kernel + ", surface " + surface);
-            const CaseSetup s = shakenTank(2, "kernel " + kernel + ";\nsurfaceDetection { type " + surface + "; }\n");
+            const CaseSetup s =
+                shakenTank(2, "kernel " + kernel + ";\nsurfaceDetection { type " + surface + "; }\n");
             const Particles input = shaken(s);
             BothBackends both(s, input, "double");
             both.run([&](Backend& b) { b.numberDensityAndSurface(); });
@@ -172,8 +180,8 @@ TEST(DeviceStage, NumberDensityAndSurfaceMatchTheReference) {
                 ASSERT_EQ(got.surface[i], want.surface[i]) << "particle " << i;
                 surfaces += want.surface[i];
             }
-            std::printf("number density: largest relative difference %.2e, %d surface particles alike\n", differs,
-                        surfaces);
+            std::printf("number density: largest relative difference %.2e, %d surface particles alike\n",
+                        differs, surfaces);
             EXPECT_GT(surfaces, 20);
             EXPECT_LT(surfaces, static_cast<int>(s.particles.count(ParticleType::Fluid)));
         }
@@ -191,7 +199,8 @@ TEST(DeviceStage, PressureSourceMatchesTheReference) {
                 b.assemblePressureEquation();
             });
             // The source is the right-hand side of the rows in the equation (b = -source).
-            const PressureSystem want = both.reference.lastPressureSystem(), got = both.device->lastPressureSystem();
+            const PressureSystem want = both.reference.lastPressureSystem(),
+                                 got = both.device->lastPressureSystem();
             ASSERT_EQ(got.inEquation, want.inEquation);
             double largest = 0;
             for (double b : want.rhs) largest = std::max(largest, std::fabs(b));
@@ -216,7 +225,8 @@ TEST(DeviceStage, PressureRowsMatchTheReference) {
                 b.pressureSource(5e-4);
                 b.assemblePressureEquation();
             });
-            const PressureSystem want = both.reference.lastPressureSystem(), got = both.device->lastPressureSystem();
+            const PressureSystem want = both.reference.lastPressureSystem(),
+                                 got = both.device->lastPressureSystem();
             ASSERT_EQ(got.rowStart, want.rowStart);
             ASSERT_EQ(got.column, want.column);
             ASSERT_EQ(got.inEquation, want.inEquation);

@@ -43,7 +43,8 @@ inline std::unique_ptr<Backend> openCl(const CaseSetup& s, const std::string& pr
 }
 
 struct Difference {
-    double position = 0, velocity = 0, pressure = 0;  // largest, relative to l0, the fastest speed, the largest p
+    double position = 0, velocity = 0,
+           pressure = 0;  // largest, relative to l0, the fastest speed, the largest p
 };
 
 inline Difference compare(const Particles& want, const Particles& got, double l0) {
@@ -54,8 +55,11 @@ inline Difference compare(const Particles& want, const Particles& got, double l0
         highest = std::max(highest, std::fabs(want.p[i]));
     }
     for (std::size_t i = 0; i < want.size(); ++i) {
-        d.position = std::max(d.position, std::hypot(want.x[i] - got.x[i], want.y[i] - got.y[i], want.z[i] - got.z[i]) / l0);
-        d.velocity = std::max(d.velocity, std::hypot(want.u[i] - got.u[i], want.v[i] - got.v[i], want.w[i] - got.w[i]) / fastest);
+        d.position = std::max(
+            d.position, std::hypot(want.x[i] - got.x[i], want.y[i] - got.y[i], want.z[i] - got.z[i]) / l0);
+        d.velocity =
+            std::max(d.velocity,
+                     std::hypot(want.u[i] - got.u[i], want.v[i] - got.v[i], want.w[i] - got.w[i]) / fastest);
         d.pressure = std::max(d.pressure, std::fabs(want.p[i] - got.p[i]) / highest);
     }
     return d;

@@ -60,7 +60,8 @@ TEST(OpenClBackend, NeighbourSetsMatchBruteForce) {
         Particles p;
         p.dimensions = dims;
         for (int i = 0; i < (dims == 3 ? 4000 : 2500); ++i)
-            p.add(coordinate(random), coordinate(random), dims == 3 ? coordinate(random) : 0, ParticleType::Fluid, -1);
+            p.add(coordinate(random), coordinate(random), dims == 3 ? coordinate(random) : 0,
+                  ParticleType::Fluid, -1);
         const double radius = k.model.largestRadius();
         for (int reach : {1, 2}) {  // the GPU and the CPU-device cell sizes
             const auto sets = openClNeighbours(device(), k, p, radius, reach);
@@ -149,29 +150,29 @@ TEST(OpenClBackend, SolversAgreeWithTheDirectSolve) {
     norm = std::sqrt(norm);
     // Lanes per matrix row: the device's choice, and the GPU layouts (1 row in 8 or 32 work-items).
     for (std::size_t lanes : {0, 8, 32})
-    for (const char* precision : {"double", "single"})
-        for (const char* solver : {"BiCGSTAB", "CG"}) {
-            SCOPED_TRACE(std::to_string(lanes) + " lanes per row");
-            PressureSolverSettings settings;
-            settings.solver = solver;
-            // single: the matrix is stored in float, the solver's vectors in double.
-            settings.tolerance = 1e-10;
-            settings.maxIter = 5000;
-            std::vector<double> p(sys.rows(), 0.0);
-            const PressureSolveReport r = openClSolve(device(precision), settings, sys, p, lanes);
-            EXPECT_TRUE(r.converged) << precision << " " << solver << " residual " << r.finalResidual;
-            EXPECT_NEAR(r.initialResidual, 1.0, 1e-6);
-            if (std::string(precision) == "double")
-                EXPECT_NEAR(relativeResidual(sys, p), r.finalResidual, 1e-3 * r.finalResidual + 1e-12);
-            else  // the device's residual is of the system rounded to float
-                EXPECT_LT(relativeResidual(sys, p), 1e-4);
-            double error = 0;
-            for (std::size_t i = 0; i < p.size(); ++i) error += (p[i] - want[i]) * (p[i] - want[i]);
-            // cond(A) ~ 1e3 here: the error is at most ~1e3 times the residual; in
-            // single the system itself is rounded to float (1e-7 relative).
-            const double bound = std::string(precision) == "double" ? 1e3 * settings.tolerance : 1e-4;
-            EXPECT_LT(std::sqrt(error) / norm, bound) << precision << " " << solver;
-        }
+        for (const char* precision : {"double", "single"})
+            for (const char* solver : {"BiCGSTAB", "CG"}) {
+                SCOPED_TRACE(std::to_string(lanes) + " lanes per row");
+                PressureSolverSettings settings;
+                settings.solver = solver;
+                // single: the matrix is stored in float, the solver's vectors in double.
+                settings.tolerance = 1e-10;
+                settings.maxIter = 5000;
+                std::vector<double> p(sys.rows(), 0.0);
+                const PressureSolveReport r = openClSolve(device(precision), settings, sys, p, lanes);
+                EXPECT_TRUE(r.converged) << precision << " " << solver << " residual " << r.finalResidual;
+                EXPECT_NEAR(r.initialResidual, 1.0, 1e-6);
+                if (std::string(precision) == "double")
+                    EXPECT_NEAR(relativeResidual(sys, p), r.finalResidual, 1e-3 * r.finalResidual + 1e-12);
+                else  // the device's residual is of the system rounded to float
+                    EXPECT_LT(relativeResidual(sys, p), 1e-4);
+                double error = 0;
+                for (std::size_t i = 0; i < p.size(); ++i) error += (p[i] - want[i]) * (p[i] - want[i]);
+                // cond(A) ~ 1e3 here: the error is at most ~1e3 times the residual; in
+                // single the system itself is rounded to float (1e-7 relative).
+                const double bound = std::string(precision) == "double" ? 1e3 * settings.tolerance : 1e-4;
+                EXPECT_LT(std::sqrt(error) / norm, bound) << precision << " " << solver;
+            }
 }
 
 // Whole steps of the tutorials. Both solve the pressure to 1e-8 but stop at
@@ -203,7 +204,8 @@ TEST(OpenClBackend, DamBreakStepsMatchTheReferenceInSingle) {
 TEST(OpenClBackend, MovingTankIn3DMatchesTheReference) {
     auto files = test::smallCase2D();
     files["system/particleDict"] =
-        "dimensions 3;\nspacing 0.01;\nregions {\n water { type fluid; shape box; min (0 0 0); max (0.08 0.06 0.05); }\n"
+        "dimensions 3;\nspacing 0.01;\nregions {\n water { type fluid; shape box; min (0 0 0); max (0.08 "
+        "0.06 0.05); }\n"
         " tank { type wall; shape container; min (0 0 0); max (0.1 0.06 0.1); motion shake; }\n}\n";
     files["constant/g"] = "value (0 0 -9.81);\n";
     files["constant/dynamicMotionDict"] =
@@ -248,7 +250,8 @@ TEST(OpenClBackend, UnknownDeviceIsAClearError) {
         makeOpenClBackend(settings, s.k, {false}, log);
         FAIL();
     } catch (const std::runtime_error& e) {
-        EXPECT_NE(std::string(e.what()).find("unknown OpenCL device 99; valid: 0"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("unknown OpenCL device 99; valid: 0"), std::string::npos)
+            << e.what();
     }
 }
 
@@ -257,7 +260,8 @@ TEST(OpenClBackend, GatherFindsTheSameParticlesAsTheReference) {
     Particles block;
     block.dimensions = 2;
     for (int j = 0; j < 50; ++j)
-        for (int i = 0; i < 50; ++i) block.add(i * 0.01, j * 0.01, 0, i < 25 ? ParticleType::Wall : ParticleType::Fluid, -1);
+        for (int i = 0; i < 50; ++i)
+            block.add(i * 0.01, j * 0.01, 0, i < 25 ? ParticleType::Wall : ParticleType::Fluid, -1);
     for (std::size_t i = 0; i < block.size(); ++i) block.p[i] = 10.0 * i;
     StepConstants constants = test::latticeConstants(2, 0.01);
     constants.domainMin = {-0.1, -0.1, -0.1};
@@ -269,8 +273,8 @@ TEST(OpenClBackend, GatherFindsTheSameParticlesAsTheReference) {
     opencl->setState(block);  // sorts the particles by cell: gather reports them by id
     for (bool horizontal : {false, true}) {
         // Radius large enough to overflow the first slot capacity in the column query.
-        const SampleQuery query{{{0.245, 0.205, 0}, {5.0, 5.0, 0}, {0.0, 0.3, 0}}, horizontal ? 0.15 : 0.021,
-                                horizontal};
+        const SampleQuery query{
+            {{0.245, 0.205, 0}, {5.0, 5.0, 0}, {0.0, 0.3, 0}}, horizontal ? 0.15 : 0.021, horizontal};
         auto want = reference.gather(query), got = opencl->gather(query);
         ASSERT_EQ(want.size(), got.size());
         for (std::size_t q = 0; q < want.size(); ++q) {
@@ -301,8 +305,10 @@ TEST(OpenClBackend, KernelBuildFailureNamesProgramOptionsDeviceAndLog) {
         FAIL();
     } catch (const std::runtime_error& e) {
         const std::string message = e.what();
-        EXPECT_NE(message.find("OpenCL kernel build failed: program 'broken', options '-cl-std=CL1.2 -DREAL=float', "
-                               "device '" + deviceName(choice.device) + "'"),
+        EXPECT_NE(message.find(
+                      "OpenCL kernel build failed: program 'broken', options '-cl-std=CL1.2 -DREAL=float', "
+                      "device '" +
+                      deviceName(choice.device) + "'"),
                   std::string::npos)
             << message;
         EXPECT_NE(message.find("--- build log ---"), std::string::npos);

@@ -13,7 +13,8 @@ StepConstants latticeConstants(int dimensions, double l0, const SchemeSettings& 
 
 // A block of nx x ny (x nz in 3D) particles of `type` on a lattice of pitch l0,
 // the first at the origin.
-Particles latticeBlock(int dimensions, int nx, int ny, int nz, double l0, ParticleType type = ParticleType::Fluid);
+Particles latticeBlock(int dimensions, int nx, int ny, int nz, double l0,
+                       ParticleType type = ParticleType::Fluid);
 
 // The neighbours of every particle within the model's largest radius.
 NeighbourList neighboursOf(const Particles& p, const StepConstants& k);

@@ -19,14 +19,16 @@ std::map<std::string, std::string> smallCase2D() {
         {"system/particleDict",
          "dimensions 2;\nspacing 0.01;\n"
          "regions\n{\n    water { type fluid; shape box; min (0 0); max (0.1 0.05); }\n"
-         "    tank { type wall; shape container; min (0 0); max (0.1 0.1); wallLayers 2; dummyLayers 2; }\n}\n"},
+         "    tank { type wall; shape container; min (0 0); max (0.1 0.1); wallLayers 2; dummyLayers 2; "
+         "}\n}\n"},
         {"constant/transportProperties", "rho 1000;\nnu 1e-6;\n"},
         {"constant/g", "dimensions [0 1 -2 0 0 0 0];\nvalue (0 -9.81 0);\n"},
     };
 }
 
 std::filesystem::path freshDir(const std::string& name) {
-    std::filesystem::path dir = std::filesystem::temp_directory_path() / ("clmps-test-" + std::to_string(::getpid())) / name;
+    std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / ("clmps-test-" + std::to_string(::getpid())) / name;
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     return dir;

@@ -33,8 +33,9 @@ TEST(Arguments, BadFlagsListTheValidOnes) {
         parseArguments({"-backnd", "cpu"});
         FAIL();
     } catch (const InputError& e) {
-        EXPECT_STREQ(e.what(), "unknown option '-backnd'; valid: -case -backend -device -platform -precision "
-                               "-endTime -listDevices -help");
+        EXPECT_STREQ(e.what(),
+                     "unknown option '-backnd'; valid: -case -backend -device -platform -precision "
+                     "-endTime -listDevices -help");
     }
     EXPECT_THROW(parseArguments({"-backend", "cuda"}), InputError);
     EXPECT_THROW(parseArguments({"-device", "gpu"}), InputError);

@@ -48,20 +48,25 @@ TEST(Case, ReadsEveryContractKey) {
         "startFrom latestTime; startTime 0; endTime 1; deltaT 1e-4; adjustTimeStep yes; maxCo 0.3;\n"
         "maxDeltaT 1e-3; writeControl adjustableRunTime; writeInterval 0.1; writeFormat ascii;\n"
         "backend { type opencl; device 1; platform \"Portable\"; precision single; }\n"
-        "functions {\n probe1 { type probes; fields (p); probeLocations ((0.05 0.01 0) (0.05 0.02 0)); radius 0.03; }\n"
+        "functions {\n probe1 { type probes; fields (p); probeLocations ((0.05 0.01 0) (0.05 0.02 0)); "
+        "radius 0.03; }\n"
         " level { type elevation; locations ((0.05 0)); }\n}\n";
     files["system/mpsSchemes"] =
         "kernel original;\nradii { numberDensity 2.0; gradient 2.2; laplacian 3.5; }\n"
-        "pressureSource { type density; gamma 0.05; }\nsurfaceDetection { type numberDensity; beta 0.95; alpha 0.8; }\n"
+        "pressureSource { type density; gamma 0.05; }\nsurfaceDetection { type numberDensity; beta 0.95; "
+        "alpha 0.8; }\n"
         "pressureGradient { type symmetric; }\ncollision { enabled no; distance 0.4; coefficient 0.3; }\n";
     files["system/mpsSolution"] =
         "solvers { p { solver CG; preconditioner none; tolerance 1e-6; relTol 0.01; maxIter 50; } }\n";
-    files["constant/transportProperties"] = "transportModel Newtonian;\nrho [1 -3 0 0 0 0 0] 998;\nnu [0 2 -1 0 0 0 0] 1e-5;\n";
+    files["constant/transportProperties"] =
+        "transportModel Newtonian;\nrho [1 -3 0 0 0 0 0] 998;\nnu [0 2 -1 0 0 0 0] 1e-5;\n";
     files["constant/dynamicMotionDict"] =
         "tankMotion { type oscillatingLinear; amplitude (0.0575 0 0); omega 4.49; phase -1.5707963; }\n";
     files["system/particleDict"] =
-        "dimensions 2; spacing 0.01;\nregions {\n water { type fluid; shape box; min (0 0 0); max (0.1 0.05 0); }\n"
-        " tank { type wall; shape container; min (0 0); max (0.1 0.1); wallLayers 1; dummyLayers 3; motion tankMotion; }\n"
+        "dimensions 2; spacing 0.01;\nregions {\n water { type fluid; shape box; min (0 0 0); max (0.1 0.05 "
+        "0); }\n"
+        " tank { type wall; shape container; min (0 0); max (0.1 0.1); wallLayers 1; dummyLayers 3; motion "
+        "tankMotion; }\n"
         " block { type wall; shape box; min (0.04 0); max (0.06 0.02); wallLayers 1; }\n}\n";
     Case c = readCase(test::writeCase("case-every-key", files));
     EXPECT_TRUE(c.control.startFromLatest);
@@ -99,10 +104,11 @@ TEST(Case, ReadsEveryContractKey) {
 TEST(CaseErrors, UnknownKeywordListsTheValidOnes) {
     auto files = test::smallCase2D();
     files["system/controlDict"] = "startTime 0;\nendTime 1;\ndeltaT 0.1;\nwriteIntervall 1;\n";
-    EXPECT_EQ(caseError(files, "case-unknown-key"),
-              "system/controlDict:4: unknown keyword 'writeIntervall' in this file; valid: application startFrom "
-              "startTime stopAt endTime deltaT adjustTimeStep maxCo maxDeltaT writeControl writeInterval "
-              "writeFormat purgeWrite backend functions");
+    EXPECT_EQ(
+        caseError(files, "case-unknown-key"),
+        "system/controlDict:4: unknown keyword 'writeIntervall' in this file; valid: application startFrom "
+        "startTime stopAt endTime deltaT adjustTimeStep maxCo maxDeltaT writeControl writeInterval "
+        "writeFormat purgeWrite backend functions");
 }
 
 TEST(CaseErrors, UnknownChoiceListsTheValidOnes) {
@@ -119,14 +125,17 @@ TEST(CaseErrors, UnknownChoiceListsTheValidOnes) {
 TEST(CaseErrors, SyntaxErrorNamesFileAndLine) {
     auto files = test::smallCase2D();
     files["system/particleDict"] = "dimensions 2;\nspacing 0.01\nregions { }\n";
-    EXPECT_EQ(caseError(files, "case-syntax"), "system/particleDict:3: expected ';' in the value of 'spacing', got '{'");
+    EXPECT_EQ(caseError(files, "case-syntax"),
+              "system/particleDict:3: expected ';' in the value of 'spacing', got '{'");
 }
 
 TEST(CaseErrors, RegionProblems) {
     auto files = test::smallCase2D();
     files["system/particleDict"] =
-        "dimensions 3;\nspacing 0.01;\nregions {\n water { type fluid; shape box; min (0 0); max (1 1); }\n}\n";
-    EXPECT_EQ(caseError(files, "case-2d-vector-in-3d"), "system/particleDict:4: 'min' needs (x y z) in a 3D case");
+        "dimensions 3;\nspacing 0.01;\nregions {\n water { type fluid; shape box; min (0 0); max (1 1); "
+        "}\n}\n";
+    EXPECT_EQ(caseError(files, "case-2d-vector-in-3d"),
+              "system/particleDict:4: 'min' needs (x y z) in a 3D case");
     files["system/particleDict"] =
         "dimensions 2;\nspacing 0.01;\nregions {\n tank { type wall; shape container; min (0 0); max (1 1);\n"
         "   motion shake; }\n}\n";
@@ -134,23 +143,28 @@ TEST(CaseErrors, RegionProblems) {
               "system/particleDict:5: unknown motion 'shake' in region 'tank'; valid: (none: "
               "constant/dynamicMotionDict defines none)");
     files["system/particleDict"] =
-        "dimensions 2;\nspacing 0.01;\nregions {\n water { type fluid; shape container; min (0 0); max (1 1); }\n}\n";
-    EXPECT_EQ(caseError(files, "case-fluid-container"), "system/particleDict:4: unknown shape 'container'; valid: box");
+        "dimensions 2;\nspacing 0.01;\nregions {\n water { type fluid; shape container; min (0 0); max (1 "
+        "1); }\n}\n";
+    EXPECT_EQ(caseError(files, "case-fluid-container"),
+              "system/particleDict:4: unknown shape 'container'; valid: box");
     files["system/particleDict"] =
-        "dimensions 2;\nspacing 0.01;\nregions {\n water { type fluid; shape box; min (0 0); max (1 1); wallLayers 2; }\n}\n";
+        "dimensions 2;\nspacing 0.01;\nregions {\n water { type fluid; shape box; min (0 0); max (1 1); "
+        "wallLayers 2; }\n}\n";
     EXPECT_EQ(caseError(files, "case-fluid-layers"),
-              "system/particleDict:4: unknown keyword 'wallLayers' in dictionary 'regions.water'; valid: type shape min "
+              "system/particleDict:4: unknown keyword 'wallLayers' in dictionary 'regions.water'; valid: "
+              "type shape min "
               "max");
 }
 
 TEST(CaseErrors, MissingFileAndValues) {
     auto files = test::smallCase2D();
     files.erase("constant/g");
-    EXPECT_EQ(caseError(files, "case-no-g"), "missing case file '" +
-                                                 (std::filesystem::temp_directory_path() /
-                                                  ("clmps-test-" + std::to_string(::getpid())) / "case-no-g/constant/g")
-                                                     .string() +
-                                                 "'");
+    EXPECT_EQ(caseError(files, "case-no-g"),
+              "missing case file '" +
+                  (std::filesystem::temp_directory_path() / ("clmps-test-" + std::to_string(::getpid())) /
+                   "case-no-g/constant/g")
+                      .string() +
+                  "'");
     files = test::smallCase2D();
     files["system/controlDict"] = "endTime 1;\ndeltaT -0.1;\nwriteInterval 1;\n";
     EXPECT_EQ(caseError(files, "case-negative-dt"), "system/controlDict:2: deltaT must be > 0");

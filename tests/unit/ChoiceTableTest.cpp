@@ -65,7 +65,8 @@ TEST(ChoiceTables, TheFamilyParametersAreReadWithTheirBounds) {
         schemesFrom("pressureSource { type mixed; gamma 2; }\n");
         FAIL();
     } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("'gamma' must lie in [0.000000, 1.000000], got 2"), std::string::npos)
+        EXPECT_NE(std::string(e.what()).find("'gamma' must lie in [0.000000, 1.000000], got 2"),
+                  std::string::npos)
             << e.what();
     }
 }
@@ -97,7 +98,9 @@ TEST(ChoiceTables, EachChoiceSelectsItsOwnFormula) {
 
 TEST(ChoiceTables, TheLogNamesTheChoiceItsSourceAndTheParametersItUses) {
     SchemeSettings s;
-    EXPECT_EQ(surfaceDetectionChoices().describe(s, "asymmetry"), "asymmetry (Zhang & Wan 2011; beta 0.97, alpha 0.9)");
-    EXPECT_EQ(surfaceDetectionChoices().describe(s, "numberDensity"), "numberDensity (Koshizuka & Oka 1996; beta 0.97)");
+    EXPECT_EQ(surfaceDetectionChoices().describe(s, "asymmetry"),
+              "asymmetry (Zhang & Wan 2011; beta 0.97, alpha 0.9)");
+    EXPECT_EQ(surfaceDetectionChoices().describe(s, "numberDensity"),
+              "numberDensity (Koshizuka & Oka 1996; beta 0.97)");
     EXPECT_EQ(pressureSourceChoices().describe(s, "density"), "density (Koshizuka & Oka 1996)");
 }

@@ -7,13 +7,13 @@
 #include <random>
 
 #include "Lattice.hpp"
+#include "formulas/ParticleTypes.h"
 #include "mps/CellList.hpp"
 #include "mps/Collision.hpp"
 #include "mps/ExplicitStep.hpp"
 #include "mps/NeighbourList.hpp"
 #include "mps/PressureGradient.hpp"
 #include "mps/ReferenceBackend.hpp"
-#include "formulas/ParticleTypes.h"
 
 using namespace mps;
 using namespace mps::test;
@@ -117,7 +117,8 @@ TEST(Conservation, AStepKeepsEveryParticleAndMovesOnlyTheFluid) {
     StepConstants k = latticeConstants(2, 0.01);
     Particles p = latticeBlock(2, 12, 12, 1, 0.01);
     for (int i = -3; i < 15; ++i)
-        for (int j = -3; j < 0; ++j) p.add(i * 0.01, j * 0.01, 0, j == -3 ? ParticleType::Dummy : ParticleType::Wall, -1);
+        for (int j = -3; j < 0; ++j)
+            p.add(i * 0.01, j * 0.01, 0, j == -3 ? ParticleType::Dummy : ParticleType::Wall, -1);
     ReferenceBackend backend(k);
     backend.setState(p);
     const StepReport r = backend.advance(1e-3, {});

@@ -30,7 +30,8 @@ std::string parseError(const std::string& text) {
 }  // namespace
 
 TEST(Dictionary, ReadsEntriesNumbersAndWords) {
-    Dictionary d = Dictionary::parse("d", "a 1;\nb -0.5;\nc 1e-4;\nd 2.5E+3;\ne .25;\nf word;\ng \"a string\";\n");
+    Dictionary d =
+        Dictionary::parse("d", "a 1;\nb -0.5;\nc 1e-4;\nd 2.5E+3;\ne .25;\nf word;\ng \"a string\";\n");
     EXPECT_EQ(d.getScalar("a"), 1.0);
     EXPECT_EQ(d.getScalar("b"), -0.5);
     EXPECT_EQ(d.getScalar("c"), 1e-4);
@@ -44,7 +45,8 @@ TEST(Dictionary, ReadsEntriesNumbersAndWords) {
 
 TEST(Dictionary, FoamFileHeaderIsAcceptedAndSkippedByKeyChecks) {
     Dictionary d = Dictionary::parse(
-        "d", "FoamFile\n{\n    version 2.0;\n    format ascii;\n    class dictionary;\n    object d;\n}\nx 1;\n");
+        "d",
+        "FoamFile\n{\n    version 2.0;\n    format ascii;\n    class dictionary;\n    object d;\n}\nx 1;\n");
     EXPECT_TRUE(d.isDict("FoamFile"));
     EXPECT_EQ(d.subDict("FoamFile").getWord("class"), "dictionary");
     EXPECT_NO_THROW(d.checkKeys({"x"}));
@@ -76,8 +78,9 @@ TEST(Dictionary, SubDictionariesVectorsAndLists) {
 }
 
 TEST(Dictionary, BothCommentStyles) {
-    Dictionary d = Dictionary::parse("d", "// line comment ; {\na 1; // trailing\n/* block\n comment } ; */ b 2;\n"
-                                          "c 3/*inline*/;\n");
+    Dictionary d = Dictionary::parse("d",
+                                     "// line comment ; {\na 1; // trailing\n/* block\n comment } ; */ b 2;\n"
+                                     "c 3/*inline*/;\n");
     EXPECT_EQ(d.getScalar("a"), 1);
     EXPECT_EQ(d.getScalar("b"), 2);
     EXPECT_EQ(d.getScalar("c"), 3);
@@ -126,7 +129,8 @@ TEST(Dictionary, IncludeIsRelativeToTheIncludingFile) {
     EXPECT_EQ(d.getScalar("x"), 4);
     EXPECT_EQ(d.lookup("shared").where.file, (dir / "sub" / "common").string());
     std::string error = errorOf([&] { Dictionary::read((dir / "broken").string()); });
-    EXPECT_EQ(error, (dir / "broken").string() + ":2: cannot open included file '" + (dir / "nowhere").string() + "'");
+    EXPECT_EQ(error, (dir / "broken").string() + ":2: cannot open included file '" +
+                         (dir / "nowhere").string() + "'");
 }
 
 TEST(DictionaryErrors, MissingSemicolonNamesFileAndLine) {
@@ -142,17 +146,21 @@ TEST(DictionaryErrors, UnterminatedCommentAndString) {
 TEST(DictionaryErrors, UnbalancedBrackets) {
     EXPECT_EQ(parseError("v (1 2;\n"), "test/dict:1: expected ')' in the value of 'v', got ';'");
     EXPECT_EQ(parseError("v 1 2);\n"), "test/dict:1: unbalanced ')' in the value of 'v'");
-    EXPECT_EQ(parseError("d {\n a 1;\n"), "test/dict:3: expected '}' to close dictionary 'd' opened at line 1");
+    EXPECT_EQ(parseError("d {\n a 1;\n"),
+              "test/dict:3: expected '}' to close dictionary 'd' opened at line 1");
     EXPECT_EQ(parseError("a 1;\n}\n"), "test/dict:2: unexpected '}': no dictionary is open here");
     EXPECT_EQ(parseError("(a) 1;\n"), "test/dict:1: expected a keyword, got '('");
 }
 
 TEST(DictionaryErrors, MacrosAndDirectives) {
-    EXPECT_EQ(parseError("a $nothing;\n"), "test/dict:1: undefined macro $nothing: no earlier entry of that name");
+    EXPECT_EQ(parseError("a $nothing;\n"),
+              "test/dict:1: undefined macro $nothing: no earlier entry of that name");
     EXPECT_EQ(parseError("x 1;\n$x;\n"),
               "test/dict:2: macro $x stands where a keyword is expected, so it must name a dictionary");
-    EXPECT_EQ(parseError("#includeEtc \"x\"\n"), "test/dict:1: unknown directive '#includeEtc'; valid: #include");
-    EXPECT_EQ(parseError("#include nofile\n"), "test/dict:1: expected a \"file name\" after #include, got 'nofile'");
+    EXPECT_EQ(parseError("#includeEtc \"x\"\n"),
+              "test/dict:1: unknown directive '#includeEtc'; valid: #include");
+    EXPECT_EQ(parseError("#include nofile\n"),
+              "test/dict:1: expected a \"file name\" after #include, got 'nofile'");
 }
 
 TEST(DictionaryErrors, TypedLookupsSayWhatWasExpected) {
@@ -164,7 +172,8 @@ TEST(DictionaryErrors, TypedLookupsSayWhatWasExpected) {
               "test/dict:4: keyword 'd' expects a vector like (x y z), got a dictionary");
     EXPECT_EQ(errorOf([&] { d.getVector("e"); }),
               "test/dict:5: keyword 'e' expects a vector like (x y z), got '( 1 x )'");
-    EXPECT_EQ(errorOf([&] { d.subDict("c"); }), "test/dict:3: keyword 'c' expects a dictionary { ... }, got '1.5'");
+    EXPECT_EQ(errorOf([&] { d.subDict("c"); }),
+              "test/dict:3: keyword 'c' expects a dictionary { ... }, got '1.5'");
     EXPECT_EQ(errorOf([&] { d.getScalar("zz"); }), "test/dict:1: missing keyword 'zz' in this file");
     EXPECT_EQ(errorOf([&] { d.subDict("d").getScalar("zz"); }),
               "test/dict:4: missing keyword 'zz' in dictionary 'd'");
@@ -172,9 +181,13 @@ TEST(DictionaryErrors, TypedLookupsSayWhatWasExpected) {
 
 TEST(DictionaryErrors, BadKeywordsListTheValidChoices) {
     Dictionary d = Dictionary::parse("test/dict", "solver BiCG;\nsub { tolerence 1; }\n");
-    EXPECT_EQ(errorOf([&] { d.getChoice("solver", {"BiCGSTAB", "CG", "direct"}); }),
+    EXPECT_EQ(errorOf([&] {
+                  d.getChoice("solver", {"BiCGSTAB", "CG", "direct"});
+              }),
               "test/dict:1: unknown solver 'BiCG'; valid: BiCGSTAB CG direct");
-    EXPECT_EQ(errorOf([&] { d.subDict("sub").checkKeys({"solver", "tolerance"}); }),
+    EXPECT_EQ(errorOf([&] {
+                  d.subDict("sub").checkKeys({"solver", "tolerance"});
+              }),
               "test/dict:2: unknown keyword 'tolerence' in dictionary 'sub'; valid: solver tolerance");
 }
 

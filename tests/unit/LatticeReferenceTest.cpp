@@ -49,7 +49,8 @@ TEST(LatticeReference, TwoDimensionsCountsAndLambda) {
     EXPECT_EQ(latticeSums(KernelType::Improved, 2, l0, 3.1 * l0).neighbours, 28);
     // Original kernel, re = 2.1 l0, by hand: 4 (2.1 - 1) + 4 (2.1/sqrt 2 - 1) + 4 (2.1/2 - 1).
     const double n0 = 4 * (2.1 - 1) + 4 * (2.1 / std::sqrt(2.0) - 1) + 4 * (2.1 / 2 - 1);
-    const double lambda = (4 * (2.1 - 1) * 1 + 4 * (2.1 / std::sqrt(2.0) - 1) * 2 + 4 * (2.1 / 2 - 1) * 4) / n0;
+    const double lambda =
+        (4 * (2.1 - 1) * 1 + 4 * (2.1 / std::sqrt(2.0) - 1) * 2 + 4 * (2.1 / 2 - 1) * 4) / n0;
     const LatticeSums sums = latticeSums(KernelType::Original, 2, l0, 2.1 * l0);
     EXPECT_NEAR(sums.n0, n0, 1e-12);
     EXPECT_NEAR(sums.lambda, lambda * l0 * l0, 1e-12 * l0 * l0);

@@ -31,7 +31,12 @@ struct Block {
     NeighbourList list;
 
     Block(int d, int n, double spacing, const SchemeSettings& schemes = {})
-        : dims(d), nx(n), ny(n), nz(d == 3 ? n : 1), l0(spacing), k(latticeConstants(d, spacing, schemes)),
+        : dims(d),
+          nx(n),
+          ny(n),
+          nz(d == 3 ? n : 1),
+          l0(spacing),
+          k(latticeConstants(d, spacing, schemes)),
           p(latticeBlock(d, n, n, n, spacing)) {
         search();
     }
@@ -69,7 +74,8 @@ TEST(MpsOperators, GradientOfALinearFieldIsExactInTheInterior) {
             double g[3];
             pressureGradient(b.k, b.list, b.p, b.centre(), g);
             // Rounding only: sums of ~30 terms of size 2 p / l0 = 6e5 (symmetric form).
-            for (int c = 0; c < 3; ++c) EXPECT_NEAR(g[c], a[c], 1e-8) << type << " " << dims << "D component " << c;
+            for (int c = 0; c < 3; ++c)
+                EXPECT_NEAR(g[c], a[c], 1e-8) << type << " " << dims << "D component " << c;
         }
 }
 
@@ -87,7 +93,7 @@ TEST(MpsOperators, LaplacianOfAQuadraticFieldIsExactInTheInterior) {
         std::vector<double> phi(b.p.size()), phiX(b.p.size());
         for (std::size_t i = 0; i < b.p.size(); ++i) {
             phi[i] = b.p.x[i] * b.p.x[i] + b.p.y[i] * b.p.y[i] + b.p.z[i] * b.p.z[i];  // lap = 2D
-            phiX[i] = 5 * b.p.x[i] * b.p.x[i] + 2 * b.p.x[i];                      // lap = 10
+            phiX[i] = 5 * b.p.x[i] * b.p.x[i] + 2 * b.p.x[i];                          // lap = 10
         }
         EXPECT_NEAR(laplacian(b, phi, b.centre()), 2.0 * dims, 1e-9) << dims << "D";
         EXPECT_NEAR(laplacian(b, phiX, b.centre()), 10.0, 1e-9) << dims << "D";

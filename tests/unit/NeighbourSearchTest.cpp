@@ -33,7 +33,8 @@ void expectSameNeighbours(int dimensions, std::size_t n, double radius, double c
         std::vector<std::uint32_t> brute;
         for (std::size_t j = 0; j < p.size(); ++j) {
             const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], dz = p.z[j] - p.z[i];
-            if (j != i && dx * dx + dy * dy + dz * dz <= radius * radius) brute.push_back(static_cast<std::uint32_t>(j));
+            if (j != i && dx * dx + dy * dy + dz * dz <= radius * radius)
+                brute.push_back(static_cast<std::uint32_t>(j));
         }
         std::vector<std::uint32_t> found(list.begin(i), list.end(i));
         std::sort(found.begin(), found.end());

@@ -20,8 +20,8 @@ Case caseWith(const std::string& particleDict, const std::string& name) {
 
 bool hasParticleAt(const Particles& p, ParticleType type, double x, double y, double z) {
     for (std::size_t i = 0; i < p.size(); ++i)
-        if (p.type[i] == static_cast<int>(type) && std::abs(p.x[i] - x) < 1e-12 && std::abs(p.y[i] - y) < 1e-12 &&
-            std::abs(p.z[i] - z) < 1e-12)
+        if (p.type[i] == static_cast<int>(type) && std::abs(p.x[i] - x) < 1e-12 &&
+            std::abs(p.y[i] - y) < 1e-12 && std::abs(p.z[i] - z) < 1e-12)
             return true;
     return false;
 }
@@ -53,7 +53,8 @@ TEST(ParticleGenerator, FluidAndContainer3D) {
     Case c = caseWith(
         "dimensions 3; spacing 0.01;\nregions {\n"
         " water { type fluid; shape box; min (0 0 0); max (0.05 0.04 0.03); }\n"
-        " tank { type wall; shape container; min (0 0 0); max (0.1 0.1 0.1); wallLayers 1; dummyLayers 1; }\n}\n",
+        " tank { type wall; shape container; min (0 0 0); max (0.1 0.1 0.1); wallLayers 1; dummyLayers 1; "
+        "}\n}\n",
         "gen-3d");
     Particles p = generateParticles(c);
     // 14 x 14 x 12 lattice minus the 10^3 inside = 1352; the first layer,
@@ -87,7 +88,8 @@ TEST(ParticleGenerator, FluidOverlappingWallsIsNotCreated) {
 TEST(ParticleGenerator, ContainerWallsSitOutsideAnInnerSizeThatIsNotAMultiple) {
     Case c = caseWith(
         "dimensions 2; spacing 0.01;\nregions {\n"
-        " tank { type wall; shape container; min (0 0); max (0.095 0.05); wallLayers 1; dummyLayers 0; }\n}\n",
+        " tank { type wall; shape container; min (0 0); max (0.095 0.05); wallLayers 1; dummyLayers 0; "
+        "}\n}\n",
         "gen-odd-size");
     Particles p = generateParticles(c);
     EXPECT_TRUE(hasParticleAt(p, ParticleType::Wall, 0.095 + 0.005, 0.045, 0));

@@ -151,9 +151,8 @@ TEST(PressureSolver, IterativeSolversAgreeWithTheDirectSolve) {
         PressureSolveReport direct, report;
         const std::vector<double> exact = solveWith(c, "direct", "none", direct);
         EXPECT_LT(relativeResidual(c.system, exact), 1e-13);
-        for (const auto& [solver, preconditioner] :
-             std::vector<std::pair<std::string, std::string>>{{"BiCGSTAB", "Jacobi"}, {"BiCGSTAB", "none"},
-                                                               {"CG", "Jacobi"}, {"CG", "none"}}) {
+        for (const auto& [solver, preconditioner] : std::vector<std::pair<std::string, std::string>>{
+                 {"BiCGSTAB", "Jacobi"}, {"BiCGSTAB", "none"}, {"CG", "Jacobi"}, {"CG", "none"}}) {
             const std::vector<double> p = solveWith(c, solver, preconditioner, report);
             EXPECT_TRUE(report.converged) << solver;
             EXPECT_LE(report.finalResidual, 1.5e-10) << solver;

@@ -91,12 +91,12 @@ Comparison compareWithMartinMoyce(const TutorialRun& run, double a, double l0) {
     c.frontFit = bestShift(front, table2, 3.0, 0.6);
     c.heightRaw = compareCurves(height, table6, tauEnd, 0);
     c.heightFit = bestShift(height, table6, tauEnd, 0.6);
-    std::printf("%s on %s vs Martin & Moyce (n^2 = 2), a = %.3f m, l0 = a/%.0f:\n", run.dir.filename().c_str(),
-                run.backend.c_str(), a, a / l0);
-    std::printf("  front Z(T), T <= 3:   RMS %.4f (%d points); with delay dT = %.2f: RMS %.4f\n", c.frontRaw.rms,
-                c.frontRaw.points, c.frontFit.shift, c.frontFit.rms);
-    std::printf("  height H(tau), tau <= %.2f: RMS %.4f (%d points); with delay dtau = %.2f: RMS %.4f\n", tauEnd,
-                c.heightRaw.rms, c.heightRaw.points, c.heightFit.shift, c.heightFit.rms);
+    std::printf("%s on %s vs Martin & Moyce (n^2 = 2), a = %.3f m, l0 = a/%.0f:\n",
+                run.dir.filename().c_str(), run.backend.c_str(), a, a / l0);
+    std::printf("  front Z(T), T <= 3:   RMS %.4f (%d points); with delay dT = %.2f: RMS %.4f\n",
+                c.frontRaw.rms, c.frontRaw.points, c.frontFit.shift, c.frontFit.rms);
+    std::printf("  height H(tau), tau <= %.2f: RMS %.4f (%d points); with delay dtau = %.2f: RMS %.4f\n",
+                tauEnd, c.heightRaw.rms, c.heightRaw.points, c.heightFit.shift, c.heightFit.rms);
     std::printf("  T      Z measured  Z simulated  Z simulated at T - dT\n");
     for (const auto& [T, Z] : table2) {
         if (T <= 0 || T > front.back().first) continue;
@@ -106,7 +106,8 @@ Comparison compareWithMartinMoyce(const TutorialRun& run, double a, double l0) {
     std::printf("  tau    H measured  H simulated  H simulated at tau - dtau\n");
     for (const auto& [tau, H] : table6) {
         if (tau <= 0 || tau > tauEnd) continue;
-        std::printf("  %.2f   %.2f        %.3f        %.3f\n", tau, H, compareCurves(height, {{tau, 0}}, 99, 0).rms,
+        std::printf("  %.2f   %.2f        %.3f        %.3f\n", tau, H,
+                    compareCurves(height, {{tau, 0}}, 99, 0).rms,
                     compareCurves(height, {{tau, 0}}, 99, c.heightFit.shift).rms);
     }
     return c;
@@ -159,13 +160,13 @@ TEST_P(DamBreak2D, AColumnOfAnotherSizeWrittenFromTheContract) {
                    "pressureSource { type mixed; gamma 0.02; }\n"
                    "surfaceDetection { type numberDensity; beta 0.97; }\npressureGradient { type minimum; }\n"
                    "collision { enabled yes; distance 0.5; coefficient 0.2; }\n"},
-         {"system/mpsSolution",
-          header + "solvers { p { solver CG; preconditioner Jacobi; tolerance 1e-8; relTol 0; maxIter 2000; } }\n"},
-         {"system/particleDict",
-          header + "dimensions 2;\nspacing 0.004;\nregions\n{\n"
-                   "    water { type fluid; shape box; min (0 0); max (0.1 0.2); }\n"
-                   "    tank { type wall; shape container; min (0 0); max (0.5 0.3); wallLayers 2; dummyLayers 2; }\n"
-                   "}\n"},
+         {"system/mpsSolution", header + "solvers { p { solver CG; preconditioner Jacobi; tolerance 1e-8; "
+                                         "relTol 0; maxIter 2000; } }\n"},
+         {"system/particleDict", header + "dimensions 2;\nspacing 0.004;\nregions\n{\n"
+                                          "    water { type fluid; shape box; min (0 0); max (0.1 0.2); }\n"
+                                          "    tank { type wall; shape container; min (0 0); max (0.5 0.3); "
+                                          "wallLayers 2; dummyLayers 2; }\n"
+                                          "}\n"},
          {"constant/transportProperties", header + "rho 1000;\nnu 1e-6;\n"},
          {"constant/g", header + "dimensions [0 1 -2 0 0 0 0];\nvalue (0 -9.81 0);\n"}});
     const TutorialRun run = runCase(dir, GetParam());
@@ -186,9 +187,10 @@ TEST_P(DamBreak2D, AColumnOfAnotherSizeWrittenFromTheContract) {
     }
     ASSERT_GT(count, 5);
     const double expected = initialDamBreakPressure(0.05, 0.006, 0.1, 0.2, 1000, 9.81);
-    std::printf("  floor probe (0.05, 0.006), t in [0.002, 0.006] s: %.1f Pa; potential flow at t = 0+: %.1f Pa "
-                "(column at rest: %.1f Pa)\n",
-                sum / count, expected, 1000 * 9.81 * (0.2 - 0.006));
+    std::printf(
+        "  floor probe (0.05, 0.006), t in [0.002, 0.006] s: %.1f Pa; potential flow at t = 0+: %.1f Pa "
+        "(column at rest: %.1f Pa)\n",
+        sum / count, expected, 1000 * 9.81 * (0.2 - 0.006));
     EXPECT_NEAR(sum / count, expected, 0.05 * expected);
 }
 

@@ -29,8 +29,8 @@ TEST_P(HydrostaticTank2D, ProbesGiveTheHydrostaticPressure) {
     for (const RestartState& s : run.states)
         for (std::size_t i = 0; i < s.particles.size(); ++i)
             if (s.particles.type[i] == MPS_FLUID &&
-                (s.particles.x[i] < -l0 / 2 || s.particles.x[i] > 0.4 + l0 / 2 || s.particles.y[i] < -l0 / 2 ||
-                 s.particles.y[i] > 0.3))
+                (s.particles.x[i] < -l0 / 2 || s.particles.x[i] > 0.4 + l0 / 2 ||
+                 s.particles.y[i] < -l0 / 2 || s.particles.y[i] > 0.3))
                 ++outside;
     EXPECT_EQ(outside, 0u);
     EXPECT_NEAR(run.states.back().time, 0.5, 1e-12);
@@ -38,7 +38,8 @@ TEST_P(HydrostaticTank2D, ProbesGiveTheHydrostaticPressure) {
     // The largest fluid speed of every step, from the log.
     double fastest = 0;
     const std::regex speed(R"(max fluid speed ([0-9.eE+-]+) m/s)");
-    for (auto it = std::sregex_iterator(run.log.begin(), run.log.end(), speed); it != std::sregex_iterator(); ++it)
+    for (auto it = std::sregex_iterator(run.log.begin(), run.log.end(), speed); it != std::sregex_iterator();
+         ++it)
         fastest = std::max(fastest, std::stod((*it)[1]));
 
     // postProcessing/bottomPressure/0/p: time, then one column per probe.
@@ -62,12 +63,14 @@ TEST_P(HydrostaticTank2D, ProbesGiveTheHydrostaticPressure) {
         ++rows;
     }
     ASSERT_GT(rows, 1000);
-    std::printf("hydrostaticTank2D on %s, t in [0.1, 0.5] s (%d steps); largest fluid speed %.4f m/s over the run\n",
-                run.backend.c_str(), rows, fastest);
+    std::printf(
+        "hydrostaticTank2D on %s, t in [0.1, 0.5] s (%d steps); largest fluid speed %.4f m/s over the run\n",
+        run.backend.c_str(), rows, fastest);
     for (int k = 0; k < 3; ++k) {
         const double expected = rho * g * (h - heights[k]), mean = sum[k] / rows;
-        std::printf("  probe at y = %.4f m: mean %.1f Pa, expected %.1f Pa (%+.2f %%), range %.1f .. %.1f Pa\n",
-                    heights[k], mean, expected, 100 * (mean / expected - 1), lowest[k], highest[k]);
+        std::printf(
+            "  probe at y = %.4f m: mean %.1f Pa, expected %.1f Pa (%+.2f %%), range %.1f .. %.1f Pa\n",
+            heights[k], mean, expected, 100 * (mean / expected - 1), lowest[k], highest[k]);
         EXPECT_NEAR(mean, expected, 0.03 * expected) << "probe " << k;
     }
     // Fluid at rest; what moves is the MPS free surface, whose particles get

@@ -25,14 +25,16 @@ std::vector<std::string> validationBackends() {
 #endif
 }
 
-TutorialRun runTutorial(const std::string& name, const std::string& backend, const std::string& controlDictExtra) {
+TutorialRun runTutorial(const std::string& name, const std::string& backend,
+                        const std::string& controlDictExtra) {
     TutorialRun run;
     run.dir = freshDir("validation-" + name + "-" + backend) / name;
     fs::create_directories(run.dir);
     const fs::path source = fs::path(MPS_TUTORIALS_DIR) / name;
     for (const char* sub : {"system", "constant"})
         fs::copy(source / sub, run.dir / sub, fs::copy_options::recursive);
-    if (!controlDictExtra.empty()) std::ofstream(run.dir / "system/controlDict", std::ios::app) << controlDictExtra;
+    if (!controlDictExtra.empty())
+        std::ofstream(run.dir / "system/controlDict", std::ios::app) << controlDictExtra;
     return runCase(run.dir, backend);
 }
 

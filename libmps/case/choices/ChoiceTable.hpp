@@ -39,8 +39,8 @@ struct SchemeParameter {
 
 template <class Value>
 struct ChoiceTable {
-    std::string family;                      // its keyword in system/mpsSchemes
-    std::string define;                      // the build define that holds the formula id on the device
+    std::string family;                       // its keyword in system/mpsSchemes
+    std::string define;                       // the build define that holds the formula id on the device
     std::vector<SchemeParameter> parameters;  // every parameter any of its choices reads
     std::vector<Choice<Value>> choices;
 
@@ -81,7 +81,7 @@ struct ChoiceTable {
         return text + ")";
     }
 
-private:
+  private:
     static std::string shortNumber(double v) {
         char text[32];
         std::snprintf(text, sizeof text, "%g", v);

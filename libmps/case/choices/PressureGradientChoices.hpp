@@ -15,7 +15,11 @@ inline const ChoiceTable<PressureGradientType>& pressureGradientChoices() {
         "PRESSURE_GRADIENT",
         {},
         {
-            {"minimum", PressureGradientType::Minimum, "MPS_GRADIENT_MINIMUM", {}, "Koshizuka & Oka 1996, p_min"},
+            {"minimum",
+             PressureGradientType::Minimum,
+             "MPS_GRADIENT_MINIMUM",
+             {},
+             "Koshizuka & Oka 1996, p_min"},
             {"symmetric", PressureGradientType::Symmetric, "MPS_GRADIENT_SYMMETRIC", {}, "p_i + p_j"},
         }};
     return table;

@@ -16,7 +16,10 @@ inline const ChoiceTable<PressureSourceType>& pressureSourceChoices() {
         {{"gamma", &SchemeSettings::gamma, 0, 1}},
         {
             {"density", PressureSourceType::Density, "MPS_SOURCE_DENSITY", {}, "Koshizuka & Oka 1996"},
-            {"mixed", PressureSourceType::Mixed, "MPS_SOURCE_MIXED", {"gamma"},
+            {"mixed",
+             PressureSourceType::Mixed,
+             "MPS_SOURCE_MIXED",
+             {"gamma"},
              "Tanaka & Masunaga 2010, Lee et al. 2011"},
         }};
     return table;

@@ -18,9 +18,15 @@ inline const ChoiceTable<SurfaceDetectionType>& surfaceDetectionChoices() {
         "SURFACE_DETECTION",
         {{"beta", &SchemeSettings::beta, 0, 1}, {"alpha", &SchemeSettings::alpha, 0, 10}},
         {
-            {"numberDensity", SurfaceDetectionType::NumberDensity, "MPS_SURFACE_NUMBER_DENSITY", {"beta"},
+            {"numberDensity",
+             SurfaceDetectionType::NumberDensity,
+             "MPS_SURFACE_NUMBER_DENSITY",
+             {"beta"},
              "Koshizuka & Oka 1996"},
-            {"asymmetry", SurfaceDetectionType::Asymmetry, "MPS_SURFACE_ASYMMETRY", {"beta", "alpha"},
+            {"asymmetry",
+             SurfaceDetectionType::Asymmetry,
+             "MPS_SURFACE_ASYMMETRY",
+             {"beta", "alpha"},
              "Zhang & Wan 2011"},
         }};
     return table;
