@@ -24,7 +24,7 @@ std::string buildOptions(const StepConstants& k, const ProgramFeatures& f, bool 
     if (rowLanes == 1) o << " -DPARTIAL_PER_ITEM";  // a CPU device: see linalg.cl
     if (accDouble) o << " -DHAS_FP64";
     if (f.motion) o << " -DHAS_MOTION";
-    if (m.nu > 0) o << " -DHAS_VISCOSITY";
+    if (m.viscous()) o << " -DHAS_VISCOSITY";
     if (m.collision) o << " -DHAS_COLLISION";
     o << ' ' << kernelChoices().buildOption(m.kernel) << ' '
       << surfaceDetectionChoices().buildOption(m.surface) << ' '

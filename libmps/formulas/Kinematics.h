@@ -15,6 +15,14 @@ MPS_INLINE void mps_predict(mps_real* r, mps_real* u, mps_real dt, mps_real acce
     *r += dt * *u;
 }
 
+/* A wall or dummy particle of a prescribed motion: at its generated position
+ * plus the motion's offset d(t) - d(0), with the motion's velocity d'(t). */
+MPS_INLINE void mps_follow_motion(mps_real* r, mps_real* u, mps_real home, mps_real offset,
+                                  mps_real velocity) {
+    *r = home + offset;
+    *u = velocity;
+}
+
 /* u += du, r += dt du */
 MPS_INLINE void mps_change_velocity(mps_real* r, mps_real* u, mps_real dt, mps_real du) {
     *u += du;

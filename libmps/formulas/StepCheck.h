@@ -7,6 +7,9 @@
 #include "formulas/Real.h"
 #endif
 
+/* The speed |u|, whose largest over the fluid sets the Courant number. */
+MPS_INLINE mps_real mps_speed(mps_real u, mps_real v, mps_real w) { return sqrt(u * u + v * v + w * w); }
+
 MPS_INLINE bool mps_particle_is_finite(mps_real x, mps_real y, mps_real z, mps_real u, mps_real v,
                                        mps_real w) {
     return isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w);

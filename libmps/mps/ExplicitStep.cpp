@@ -10,7 +10,7 @@ void explicitStep(const StepConstants& k, const NeighbourList& neighbours, doubl
     const MpsModel& m = k.model;
     const std::size_t n = s.size();
     for (auto& a : acceleration) a.assign(n, 0.0);
-    if (m.nu > 0) {
+    if (m.viscous()) {
         const int kernel = static_cast<int>(m.kernel);
         const double re = m.reLaplacian, re2 = re * re;
         const double c = mps_viscosity_coefficient(m.nu, k.dimensions, m.n0Laplacian, m.lambda);
@@ -39,12 +39,9 @@ void moveWalls(const std::vector<MotionState>& motions, Particles& s) {
     for (std::size_t i = 0; i < s.size(); ++i) {
         if (s.type[i] == MPS_FLUID || s.motion[i] < 0) continue;
         const MotionState& m = motions[s.motion[i]];
-        s.x[i] = s.homeX[i] + m.offset[0];
-        s.y[i] = s.homeY[i] + m.offset[1];
-        s.z[i] = s.homeZ[i] + m.offset[2];
-        s.u[i] = m.velocity[0];
-        s.v[i] = m.velocity[1];
-        s.w[i] = m.velocity[2];
+        mps_follow_motion(&s.x[i], &s.u[i], s.homeX[i], m.offset[0], m.velocity[0]);
+        mps_follow_motion(&s.y[i], &s.v[i], s.homeY[i], m.offset[1], m.velocity[1]);
+        mps_follow_motion(&s.z[i], &s.w[i], s.homeZ[i], m.offset[2], m.velocity[2]);
     }
 }
 

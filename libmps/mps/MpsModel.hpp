@@ -37,6 +37,8 @@ struct MpsModel {
     PressureSolverSettings solver;
 
     double largestRadius() const;
+    // Whether the explicit step has a viscous term (on the device: HAS_VISCOSITY).
+    bool viscous() const { return nu > 0; }
 };
 
 // Reads the numbers from the case and computes the lattice references.

@@ -104,8 +104,7 @@ StepReport ReferenceBackend::checkParticles() {
     StepReport report;
     for (std::size_t i = 0; i < s.size(); ++i) {
         if (s.type[i] == MPS_FLUID)
-            report.maxFluidSpeed = std::max(report.maxFluidSpeed,
-                                            std::sqrt(s.u[i] * s.u[i] + s.v[i] * s.v[i] + s.w[i] * s.w[i]));
+            report.maxFluidSpeed = std::max(report.maxFluidSpeed, mps_speed(s.u[i], s.v[i], s.w[i]));
         if (report.badParticle < 0 &&
             !particleIsGood(constants(), s.x[i], s.y[i], s.z[i], s.u[i], s.v[i], s.w[i]))
             report.badParticle = static_cast<int>(i);

@@ -15,7 +15,7 @@ __kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1))) void checkStep(
     int bad = INT_MAX;
     if (i < count) {
         const REAL xi = x[i], yi = y[i], zi = z[i], ui = u[i], vi = v[i], wi = w[i];
-        if (type[i] == MPS_FLUID) speed = sqrt(ui * ui + vi * vi + wi * wi);
+        if (type[i] == MPS_FLUID) speed = mps_speed(ui, vi, wi);
         const bool finite = mps_particle_is_finite(xi, yi, zi, ui, vi, wi);
         const bool inside = mps_particle_is_inside(DIM, xi, yi, zi, minX, minY, minZ, maxX, maxY, maxZ);
         if (!finite || !inside) bad = id[i];

@@ -44,12 +44,9 @@ __kernel void explicitStep(const int count, __global const REAL* x, __global con
 #ifdef HAS_MOTION
     else if (motion[i] >= 0) {
         __global const REAL* m = motionState + 6 * motion[i];
-        xi = homeX[i] + m[0];
-        yi = homeY[i] + m[1];
-        zi = homeZ[i] + m[2];
-        ui = m[3];
-        vi = m[4];
-        wi = m[5];
+        mps_follow_motion(&xi, &ui, homeX[i], m[0], m[3]);
+        mps_follow_motion(&yi, &vi, homeY[i], m[1], m[4]);
+        mps_follow_motion(&zi, &wi, homeZ[i], m[2], m[5]);
     }
 #endif
     xNext[i] = xi;
