@@ -1,9 +1,7 @@
 #!/bin/bash
 # The OpenCL backend on the default device (PoCL's CPU device where there is
 # no GPU) against the serial cpu reference, in one run, on the 2D column
-# collapse of tutorials/damBreak2D at three sizes: as shipped (a/40, 4,832
-# particles), at a/50 (7,032 particles, the size of the column the other
-# open-source codes were timed on) and at a/120 (33,632 particles). The two
+# collapse of tutorials/damBreak2D at three sizes (columnCases.sh). The two
 # backends take turns, ROUNDS times each, so that a slow spell of the
 # machine hits both.
 #   openClAgainstReference.sh SOLVER WORK_DIR [ROUNDS]
@@ -11,16 +9,9 @@
 set -euo pipefail
 solver="$1" work="$2" rounds="${3:-3}"
 here="$(cd "$(dirname "$0")" && pwd)"
-tutorial="$here/../../tutorials/damBreak2D"
 rm -rf "$work"
-mkdir -p "$work/cases"
-# name, spacing (the column is a = 0.146 m wide), end time (about 100, 45 and 9 steps)
-runs=("damBreak2D-4.8k 0.00365 0.05" "damBreak2D-7.0k 0.00292 0.02" "damBreak2D-34k 0.0012166666666666667 0.002")
-for run in "${runs[@]}"; do
-    set -- $run
-    cp -r "$tutorial" "$work/cases/$1"
-    sed -i "s/^spacing .*/spacing     $2;/" "$work/cases/$1/system/particleDict"
-done
+source "$here/columnCases.sh"
+makeColumnCases "$work"
 
 for run in "${runs[@]}"; do
     set -- $run
