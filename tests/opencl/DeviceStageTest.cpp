@@ -99,6 +99,16 @@ void print(const char* stage, const Difference& d) {
     std::printf("%s: largest difference in position %.2e l0, velocity %.2e\n", stage, d.position, d.velocity);
 }
 
+// The pressure equation both backends assemble from the shaken state of `s` (reference first).
+std::pair<PressureSystem, PressureSystem> assembledOnBoth(const CaseSetup& s, const char* precision) {
+    BothBackends both(s, shaken(s), precision);
+    both.run([&](Backend& b) {
+        b.pressureSource(5e-4);
+        b.assemblePressureEquation();
+    });
+    return {both.reference.lastPressureSystem(), both.device->lastPressureSystem()};
+}
+
 // The largest change of velocity from `before` to `after`, m/s.
 double largestVelocityChange(const Particles& before, const Particles& after) {
     double most = 0;
@@ -191,16 +201,9 @@ TEST(DeviceStage, PressureSourceMatchesTheReference) {
     for (const std::string& source : pressureSourceChoices().keywords())
         for (const Precision& precision : precisions) {
             SCOPED_TRACE("source " + source + ", " + precision.name);
-            const CaseSetup s = shakenTank(2, "pressureSource { type " + source + "; gamma 0.05; }\n");
-            const Particles input = shaken(s);
-            BothBackends both(s, input, precision.name);
-            both.run([&](Backend& b) {
-                b.pressureSource(5e-4);
-                b.assemblePressureEquation();
-            });
+            const auto [want, got] = assembledOnBoth(
+                shakenTank(2, "pressureSource { type " + source + "; gamma 0.05; }\n"), precision.name);
             // The source is the right-hand side of the rows in the equation (b = -source).
-            const PressureSystem want = both.reference.lastPressureSystem(),
-                                 got = both.device->lastPressureSystem();
             ASSERT_EQ(got.inEquation, want.inEquation);
             double largest = 0;
             for (double b : want.rhs) largest = std::max(largest, std::fabs(b));
@@ -218,15 +221,8 @@ TEST(DeviceStage, PressureRowsMatchTheReference) {
     for (const std::string& kernel : kernelChoices().keywords())
         for (const Precision& precision : precisions) {
             SCOPED_TRACE("kernel " + kernel + ", " + precision.name);
-            const CaseSetup s = shakenTank(2, "kernel " + kernel + ";\n");
-            const Particles input = shaken(s);
-            BothBackends both(s, input, precision.name);
-            both.run([&](Backend& b) {
-                b.pressureSource(5e-4);
-                b.assemblePressureEquation();
-            });
-            const PressureSystem want = both.reference.lastPressureSystem(),
-                                 got = both.device->lastPressureSystem();
+            const auto [want, got] =
+                assembledOnBoth(shakenTank(2, "kernel " + kernel + ";\n"), precision.name);
             ASSERT_EQ(got.rowStart, want.rowStart);
             ASSERT_EQ(got.column, want.column);
             ASSERT_EQ(got.inEquation, want.inEquation);
