@@ -48,8 +48,8 @@ class DeviceParticles {
         for (int a = X; a <= N_STAR; ++a) {
             const std::vector<Real> values = program_.read<Real>(real[a], count);
             fields[a]->assign(count, 0.0);
-            const double scale = a == N_STAR ? 1 / n0 : 1;
-            for (std::size_t i = 0; i < count; ++i) (*fields[a])[id[i]] = values[i] * scale;
+            for (std::size_t i = 0; i < count; ++i)
+                (*fields[a])[id[i]] = a == N_STAR ? values[i] / n0 : values[i];
         }
         const std::vector<cl_int> surface = program_.read<cl_int>(integer[SURFACE], count);
         s.surface.assign(count, 0);

@@ -28,6 +28,7 @@ class DevicePressureEquation {
         rowCount_ = program.buffer<cl_int>(count + 1);
         program.fill(rowCount_, cl_int(0), count + 1);
         csr.rowStart = program.buffer<cl_int>(count + 1);
+        program.fill(csr.rowStart, cl_int(0), count + 1);  // an empty system until the first assembly
         csr.diagonalAt = diagonalAt_;
         flag_ = program.buffer<cl_int>(1);
     }
@@ -77,6 +78,7 @@ class DevicePressureEquation {
     // The system as the cpu reference has it: rows and columns by id, columns ascending.
     PressureSystem download(const DeviceParticles<Real>& s) {
         PressureSystem sys;
+        if (entries == 0) return sys;  // nothing assembled yet
         const std::vector<cl_int> id = program_.read<cl_int>(s.integer[ID], count_);
         const std::vector<cl_int> rowStart = program_.read<cl_int>(csr.rowStart, count_ + 1);
         const std::vector<cl_int> column = program_.read<cl_int>(csr.column, rowStart.back());
@@ -102,6 +104,8 @@ class DevicePressureEquation {
             sys.rhs[r] = b[i];
             sys.inEquation[r] = equation[i];
         }
+        sys.unconnectedRows =
+            static_cast<std::size_t>(program_.read<cl_int>(flag_, 1)[0]);  // doubleUnreached's count
         return sys;
     }
 

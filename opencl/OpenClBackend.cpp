@@ -47,7 +47,7 @@ class OpenClBackend : public Backend {
                    workGroupFor(choice.device)),
           sampler_(program_) {
         if (constants.model.spacing <= 0) throw std::logic_error("the OpenCL backend needs an MPS model");
-        log << "Kernel build: " << program_.buildSeconds << " s ("
+        log << "Program build: " << program_.buildSeconds << " s ("
             << buildOptions(constants, features, isDouble, isAccDouble, program_.workGroup, rowLanes_)
             << ")\n";
         description_ = "OpenCL: " + deviceName(choice.device) + " (" +
@@ -106,7 +106,9 @@ class OpenClBackend : public Backend {
         report.matrixEntries = equation_->entries;
         return report;
     }
-    void clampNegativePressure() override { program_.run("clampNegative", count_, n(), particles_->real[P]); }
+    void clampNegativePressure() override {
+        if (count_ > 0) program_.run("clampNegative", count_, n(), particles_->real[P]);
+    }
     void correctByPressure(double dt) override;
     StepReport checkParticles() override;
 

@@ -116,7 +116,7 @@ cl::Program buildProgram(const cl::Context& context, const cl::Device& device, c
         program.build({device}, options.c_str());
     } catch (const cl::Error&) {
         std::string log = program.getBuildInfo<CL_PROGRAM_BUILD_LOG>(device);
-        throw std::runtime_error("OpenCL kernel build failed: program '" + name + "', options '" + options +
+        throw std::runtime_error("OpenCL program build failed: program '" + name + "', options '" + options +
                                  "', device '" + deviceName(device) + "'\n--- build log ---\n" + log);
     }
     return program;

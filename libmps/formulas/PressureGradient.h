@@ -28,7 +28,7 @@ MPS_INLINE bool mps_gradient_uses_minimum(int scheme) { return scheme == MPS_GRA
  * (symmetric), or p_i to be lowered to p_min,i by mps_lower_reference for
  * every fluid or wall neighbour within the gradient radius (minimum). */
 MPS_INLINE mps_real mps_gradient_reference(int scheme, mps_real pi) {
-    return scheme == MPS_GRADIENT_SYMMETRIC ? -pi : pi;
+    return mps_gradient_uses_minimum(scheme) ? pi : -pi;
 }
 
 MPS_INLINE void mps_lower_reference(mps_real* reference, mps_real pj) {

@@ -28,9 +28,9 @@ MPS_INLINE mps_real mps_divergence_source_factor(mps_real gamma, mps_real rho, m
     return (1 - gamma) * rho / dt;
 }
 
-/* Whether the source of a particle of `type` by the source with id `source` needs the velocity divergence. */
-MPS_INLINE bool mps_source_needs_divergence(int source, int type) {
-    return source == MPS_SOURCE_MIXED && mps_has_pressure(type);
+/* Whether the source of a particle of `type` by the source with id `scheme` needs the velocity divergence. */
+MPS_INLINE bool mps_source_needs_divergence(int scheme, int type) {
+    return scheme == MPS_SOURCE_MIXED && mps_has_pressure(type);
 }
 
 /* The pair term of the divergence, a neighbour within the gradient radius re:
@@ -46,11 +46,11 @@ MPS_INLINE mps_acc mps_velocity_divergence(mps_real scale, mps_acc sum) { return
 
 /* The finish: the source of one particle from its n*, and its <div u> where
  * mps_source_needs_divergence says so (0 elsewhere). */
-MPS_INLINE mps_real mps_pressure_source(int source, int type, mps_real nStar, mps_real n0,
+MPS_INLINE mps_real mps_pressure_source(int scheme, int type, mps_real nStar, mps_real n0,
                                         mps_real densityFactor, mps_real divergenceFactor, mps_real gamma,
                                         mps_acc divergence) {
     const mps_real compression = densityFactor * (nStar - n0) / n0;
-    if (!mps_source_needs_divergence(source, type)) return compression;
+    if (!mps_source_needs_divergence(scheme, type)) return compression;
     return (mps_real)(divergenceFactor * divergence) + gamma * compression;
 }
 

@@ -45,6 +45,11 @@ MPS_INLINE void mps_density_add(mps_density_sum* sum, int kernelType, mps_real r
     }
 }
 
+/* |F| = D/n0 |sum_j (r_i - r_j)/r_ij W(r_ij)| of the sums, n0 at the number-density radius */
+MPS_INLINE mps_acc mps_asymmetry(int dimensions, mps_real n0, mps_density_sum sum) {
+    return dimensions / n0 * sqrt(sum.F[0] * sum.F[0] + sum.F[1] * sum.F[1] + sum.F[2] * sum.F[2]);
+}
+
 /* alpha |F|0, the asymmetry above which a thin particle is on the surface */
 MPS_INLINE mps_real mps_asymmetry_threshold(mps_real alpha, mps_real F0) { return alpha * F0; }
 
@@ -55,8 +60,7 @@ MPS_INLINE bool mps_on_surface(int scheme, int type, mps_density_sum sum, int di
     if (!mps_has_pressure(type)) return false;
     bool onSurface = sum.n < beta * n0;
     if (scheme == MPS_SURFACE_ASYMMETRY && onSurface && sum.n >= (mps_real)MPS_SPARSE_NUMBER_DENSITY * n0)
-        onSurface = dimensions / n0 * sqrt(sum.F[0] * sum.F[0] + sum.F[1] * sum.F[1] + sum.F[2] * sum.F[2]) >
-                    asymmetryThreshold;
+        onSurface = mps_asymmetry(dimensions, n0, sum) > asymmetryThreshold;
     return onSurface;
 }
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "formulas/SurfaceDetection.h"
 #include "mps/KernelWeight.hpp"
 
 namespace mps {
@@ -10,24 +11,25 @@ LatticeSums latticeSums(KernelType kernel, int dimensions, double spacing, doubl
     LatticeSums sums;
     const int reach = static_cast<int>(std::ceil(re / spacing));
     const int reachZ = dimensions == 3 ? reach : 0;
-    double F[3] = {0, 0, 0}, weightedR2 = 0;
+    mps_density_sum flatSurface = {0, {0, 0, 0}};  // the lattice below a flat surface and in its layer
+    double weightedR2 = 0;
     for (int i = -reach; i <= reach; ++i)
         for (int j = -reach; j <= reach; ++j)
             for (int k = -reachZ; k <= reachZ; ++k) {
                 if (i == 0 && j == 0 && k == 0) continue;
                 const double d[3] = {i * spacing, j * spacing, k * spacing};
-                const double r = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+                const double r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2], r = std::sqrt(r2);
                 if (r >= re) continue;
                 const double w = kernelWeight(kernel, r, re);
                 ++sums.neighbours;
                 sums.n0 += w;
                 weightedR2 += w * r * r;
                 const int up = dimensions == 3 ? k : j;
-                if (up <= 0)
-                    for (int a = 0; a < 3; ++a) F[a] -= d[a] / r * w;  // (r_i - r_j) with r_i at the origin
+                if (up <= 0)  // r_i - r_j, r_i at the origin
+                    mps_density_add(&flatSurface, static_cast<int>(kernel), re, r2, -d[0], -d[1], -d[2]);
             }
     sums.lambda = weightedR2 / sums.n0;
-    sums.F0 = dimensions / sums.n0 * std::sqrt(F[0] * F[0] + F[1] * F[1] + F[2] * F[2]);
+    sums.F0 = mps_asymmetry(dimensions, sums.n0, flatSurface);
     return sums;
 }
 

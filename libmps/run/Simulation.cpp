@@ -106,7 +106,7 @@ void Run::start(const BackendFactory& makeBackend) {
          << particles_.count(ParticleType::Wall) << " wall, " << particles_.count(ParticleType::Dummy)
          << " dummy (" << particles_.size() << " in all), " << constants.dimensions << "D, spacing "
          << case_.particles.spacing << " m\n";
-    backend_ = makeBackend(constants, log_);  // device and kernel-build errors stop here, before any output
+    backend_ = makeBackend(constants, log_);  // device and program-build errors stop here, before any output
     log_ << "Backend: " << backend_->description() << "\n"
          << "Time step: deltaT " << control.deltaT << " s";
     if (control.adjustTimeStep) log_ << ", adjusted to maxCo " << control.maxCo;

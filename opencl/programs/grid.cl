@@ -12,13 +12,13 @@
     const REAL gridX, const REAL gridY, const REAL gridZ, const REAL cellSize, const int nx, const int ny, \
         const int nz, __global const int *cellStart
 
-inline int cellCoordinate(const REAL c, const REAL origin, const REAL cellSize, const int n) {
+MPS_INLINE int cellCoordinate(const REAL c, const REAL origin, const REAL cellSize, const int n) {
     const REAL f = floor((c - origin) / cellSize);
     if (!(f >= 0)) return 0; /* below the grid, or not finite: the step check reports it */
     return f < n ? (int)f : n - 1;
 }
 
-inline int cellKey(const REAL x, const REAL y, const REAL z, const REAL gridX, const REAL gridY,
+MPS_INLINE int cellKey(const REAL x, const REAL y, const REAL z, const REAL gridX, const REAL gridY,
                    const REAL gridZ, const REAL cellSize, const int nx, const int ny, const int nz) {
     return (cellCoordinate(x, gridX, cellSize, nx) * ny + cellCoordinate(y, gridY, cellSize, ny)) * nz +
            cellCoordinate(z, gridZ, cellSize, nz);

@@ -17,7 +17,7 @@
 /* The slots of the scalar buffer and the operations of reduceScalars: SolverSlots.h. */
 
 /* Leaves the work-group's sums of a and b in sa[0] and sb[0]. */
-inline void treeSums(mps_acc a, mps_acc b, __local mps_acc* sa, __local mps_acc* sb) {
+MPS_INLINE void treeSums(mps_acc a, mps_acc b, __local mps_acc* sa, __local mps_acc* sb) {
     const int lid = get_local_id(0);
     sa[lid] = a;
     sb[lid] = b;
@@ -36,13 +36,13 @@ inline void treeSums(mps_acc a, mps_acc b, __local mps_acc* sa, __local mps_acc*
  * at every barrier) each work-item writes its own pair instead, and
  * reduceScalars adds them all. */
 #ifdef PARTIAL_PER_ITEM
-inline void groupSums(mps_acc a, mps_acc b, __local mps_acc* sa, __local mps_acc* sb,
+MPS_INLINE void groupSums(mps_acc a, mps_acc b, __local mps_acc* sa, __local mps_acc* sb,
                       __global mps_acc* partial) {
     partial[2 * get_global_id(0)] = a;
     partial[2 * get_global_id(0) + 1] = b;
 }
 #else
-inline void groupSums(mps_acc a, mps_acc b, __local mps_acc* sa, __local mps_acc* sb,
+MPS_INLINE void groupSums(mps_acc a, mps_acc b, __local mps_acc* sa, __local mps_acc* sb,
                       __global mps_acc* partial) {
     treeSums(a, b, sa, sb);
     if (get_local_id(0) == 0) {
@@ -52,7 +52,7 @@ inline void groupSums(mps_acc a, mps_acc b, __local mps_acc* sa, __local mps_acc
 }
 #endif
 
-inline mps_acc rowTimes(const int i, __global const int* rowStart, __global const int* column,
+MPS_INLINE mps_acc rowTimes(const int i, __global const int* rowStart, __global const int* column,
                         __global const REAL* value, __global const mps_acc* x) {
     mps_acc sum = 0;
     for (int e = rowStart[i]; e < rowStart[i + 1]; ++e) sum += value[e] * x[column[e]];
@@ -220,7 +220,7 @@ __kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1))) void bicgUpdate
 }
 
 /* The scalars from the two sums (a, b) of an operation. */
-inline void updateScalars(const mps_acc a, const mps_acc b, const int operation, __global mps_acc* scalars) {
+MPS_INLINE void updateScalars(const mps_acc a, const mps_acc b, const int operation, __global mps_acc* scalars) {
     switch (operation) {
         case OP_RESIDUAL:
             scalars[S_RR] = a;
@@ -263,7 +263,7 @@ inline void updateScalars(const mps_acc a, const mps_acc b, const int operation,
 /* CPU devices: one work-item adds the per-item partials and updates the
  * scalars (a barrier tree would cost more passes over the work-group than
  * the sum). Four sums in turn, so that the additions do not wait on each other. */
-inline void reduceSerially(const int groups, __global const mps_acc* partial, const int operation,
+MPS_INLINE void reduceSerially(const int groups, __global const mps_acc* partial, const int operation,
                            __global mps_acc* scalars) {
     mps_acc a4[4] = {0, 0, 0, 0}, b4[4] = {0, 0, 0, 0};
     int g = 0;

@@ -23,7 +23,7 @@ for run in "${runs[@]}"; do
     set -- $run
     echo "== damBreak3D on $1, $2, to t = $end"
     tests/benchmarks/particleStep.sh $solver tutorials/damBreak3D "/tmp/damBreak3D-$1-$2" -platform "$1" -precision "$2" -endTime "$end"
-    grep -E "^Kernel build|^Backend" "/tmp/damBreak3D-$1-$2/log.mpsSolver"
+    grep -E "^Program build|^Backend" "/tmp/damBreak3D-$1-$2/log.mpsSolver"
     cp "/tmp/damBreak3D-$1-$2/log.mpsSolver" "$out/damBreak3D-$1-$2.log"
 done
 echo "== damBreak3D on the cpu reference (serial), 3 steps"

@@ -226,6 +226,7 @@ TEST(DeviceStage, PressureRowsMatchTheReference) {
             ASSERT_EQ(got.rowStart, want.rowStart);
             ASSERT_EQ(got.column, want.column);
             ASSERT_EQ(got.inEquation, want.inEquation);
+            EXPECT_EQ(got.unconnectedRows, want.unconnectedRows);
             int inEquation = 0;
             double differs = 0;
             for (std::size_t i = 0; i < want.rows(); ++i) {

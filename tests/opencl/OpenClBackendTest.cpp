@@ -176,7 +176,7 @@ TEST(OpenClBackend, SolversAgreeWithTheDirectSolve) {
 }
 
 // Whole steps of the tutorials. Both solve the pressure to 1e-8 but stop at
-// different iterates (different sums, Eigen vs the device kernels), so they
+// different iterates (different sums, Eigen vs the device programs), so they
 // differ by up to ~1e-8 cond(A) in p; positions move by dt^2/rho grad p.
 TEST(OpenClBackend, DamBreakStepsMatchTheReferenceInDouble) {
     const Difference d = runBoth(CaseSetup(tutorial("damBreak2D")), 40, 2e-4, "double");
@@ -296,7 +296,7 @@ TEST(OpenClBackend, GatherFindsTheSameParticlesAsTheReference) {
     }
 }
 
-TEST(OpenClBackend, KernelBuildFailureNamesProgramOptionsDeviceAndLog) {
+TEST(OpenClBackend, ProgramBuildFailureNamesProgramOptionsDeviceAndLog) {
     DeviceChoice choice = chooseDevice(BackendSettings{});
     cl::Context context(choice.device);
     try {
@@ -306,7 +306,7 @@ TEST(OpenClBackend, KernelBuildFailureNamesProgramOptionsDeviceAndLog) {
     } catch (const std::runtime_error& e) {
         const std::string message = e.what();
         EXPECT_NE(message.find(
-                      "OpenCL kernel build failed: program 'broken', options '-cl-std=CL1.2 -DREAL=float', "
+                      "OpenCL program build failed: program 'broken', options '-cl-std=CL1.2 -DREAL=float', "
                       "device '" +
                       deviceName(choice.device) + "'"),
                   std::string::npos)

@@ -22,16 +22,18 @@ SchemeSettings schemesFrom(const std::string& text) {
     return readMpsSchemes(Dictionary::parse("system/mpsSchemes", text));
 }
 
-// Keywords, enum values and formula ids are each distinct within a table.
+// Keywords, enum values and formula ids are each distinct within a table, and each row's value is its
+// formula's id.
 template <class Value>
 void expectDistinct(const ChoiceTable<Value>& table) {
     std::set<std::string> keywords, formulas;
     std::set<int> values;
     for (const auto& c : table.choices) {
         keywords.insert(c.keyword);
-        formulas.insert(c.formula);
+        formulas.insert(c.formula.name);
         values.insert(static_cast<int>(c.value));
-        EXPECT_EQ(c.formula.rfind("MPS_", 0), 0u) << c.formula;
+        EXPECT_EQ(static_cast<int>(c.value), c.formula.value) << table.family << " " << c.keyword;
+        EXPECT_EQ(c.formula.name.rfind("MPS_", 0), 0u) << c.formula.name;
     }
     EXPECT_EQ(keywords.size(), table.choices.size()) << table.family;
     EXPECT_EQ(formulas.size(), table.choices.size()) << table.family;

@@ -21,11 +21,20 @@
 
 namespace mps {
 
+// The id of a formula (libmps/formulas) by value and by name, both from one
+// token so that they cannot disagree: MPS_FORMULA(MPS_SURFACE_ASYMMETRY).
+struct FormulaId {
+    int value;
+    std::string name;
+};
+#define MPS_FORMULA(id) \
+    ::mps::FormulaId { id, #id }
+
 template <class Value>
 struct Choice {
-    std::string keyword;  // in system/mpsSchemes
-    Value value;
-    std::string formula;                  // the id of its formula, e.g. MPS_SURFACE_ASYMMETRY
+    std::string keyword;                  // in system/mpsSchemes
+    Value value;                          // equal to formula.value (ChoiceTableTest)
+    FormulaId formula;                    // its formula's id
     std::vector<std::string> parameters;  // the keys of the family's sub-dictionary it uses
     std::string source;                   // who it is from, for the log
 };
@@ -66,7 +75,7 @@ struct ChoiceTable {
     }
 
     // -D<define>=<formula id> of the choice.
-    std::string buildOption(Value value) const { return "-D" + define + "=" + of(value).formula; }
+    std::string buildOption(Value value) const { return "-D" + define + "=" + of(value).formula.name; }
 
     // The log's words for the choice: its keyword, who it is from, and the values of its parameters.
     std::string describe(const SchemeSettings& s, const std::string& keyword) const {

@@ -14,8 +14,8 @@ inline const ChoiceTable<KernelType>& kernelChoices() {
         "KERNEL",
         {},
         {
-            {"improved", KernelType::Improved, "MPS_KERNEL_IMPROVED", {}, "Zhang & Wan 2011"},
-            {"original", KernelType::Original, "MPS_KERNEL_ORIGINAL", {}, "Koshizuka & Oka 1996"},
+            {"improved", KernelType::Improved, MPS_FORMULA(MPS_KERNEL_IMPROVED), {}, "Zhang & Wan 2011"},
+            {"original", KernelType::Original, MPS_FORMULA(MPS_KERNEL_ORIGINAL), {}, "Koshizuka & Oka 1996"},
         }};
     return table;
 }

@@ -10,18 +10,21 @@ namespace mps {
 enum class PressureGradientType : int { Minimum = MPS_GRADIENT_MINIMUM, Symmetric = MPS_GRADIENT_SYMMETRIC };
 
 inline const ChoiceTable<PressureGradientType>& pressureGradientChoices() {
-    static const ChoiceTable<PressureGradientType> table{
-        "pressureGradient",
-        "PRESSURE_GRADIENT",
-        {},
-        {
-            {"minimum",
-             PressureGradientType::Minimum,
-             "MPS_GRADIENT_MINIMUM",
-             {},
-             "Koshizuka & Oka 1996, p_min"},
-            {"symmetric", PressureGradientType::Symmetric, "MPS_GRADIENT_SYMMETRIC", {}, "p_i + p_j"},
-        }};
+    static const ChoiceTable<PressureGradientType> table{"pressureGradient",
+                                                         "PRESSURE_GRADIENT",
+                                                         {},
+                                                         {
+                                                             {"minimum",
+                                                              PressureGradientType::Minimum,
+                                                              MPS_FORMULA(MPS_GRADIENT_MINIMUM),
+                                                              {},
+                                                              "Koshizuka & Oka 1996, p_min"},
+                                                             {"symmetric",
+                                                              PressureGradientType::Symmetric,
+                                                              MPS_FORMULA(MPS_GRADIENT_SYMMETRIC),
+                                                              {},
+                                                              "p_i + p_j"},
+                                                         }};
     return table;
 }
 

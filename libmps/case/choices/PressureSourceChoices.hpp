@@ -10,18 +10,21 @@ namespace mps {
 enum class PressureSourceType : int { Density = MPS_SOURCE_DENSITY, Mixed = MPS_SOURCE_MIXED };
 
 inline const ChoiceTable<PressureSourceType>& pressureSourceChoices() {
-    static const ChoiceTable<PressureSourceType> table{
-        "pressureSource",
-        "PRESSURE_SOURCE",
-        {{"gamma", &SchemeSettings::gamma, 0, 1}},
-        {
-            {"density", PressureSourceType::Density, "MPS_SOURCE_DENSITY", {}, "Koshizuka & Oka 1996"},
-            {"mixed",
-             PressureSourceType::Mixed,
-             "MPS_SOURCE_MIXED",
-             {"gamma"},
-             "Tanaka & Masunaga 2010, Lee et al. 2011"},
-        }};
+    static const ChoiceTable<PressureSourceType> table{"pressureSource",
+                                                       "PRESSURE_SOURCE",
+                                                       {{"gamma", &SchemeSettings::gamma, 0, 1}},
+                                                       {
+                                                           {"density",
+                                                            PressureSourceType::Density,
+                                                            MPS_FORMULA(MPS_SOURCE_DENSITY),
+                                                            {},
+                                                            "Koshizuka & Oka 1996"},
+                                                           {"mixed",
+                                                            PressureSourceType::Mixed,
+                                                            MPS_FORMULA(MPS_SOURCE_MIXED),
+                                                            {"gamma"},
+                                                            "Tanaka & Masunaga 2010, Lee et al. 2011"},
+                                                       }};
     return table;
 }
 

@@ -20,12 +20,12 @@ inline const ChoiceTable<SurfaceDetectionType>& surfaceDetectionChoices() {
         {
             {"numberDensity",
              SurfaceDetectionType::NumberDensity,
-             "MPS_SURFACE_NUMBER_DENSITY",
+             MPS_FORMULA(MPS_SURFACE_NUMBER_DENSITY),
              {"beta"},
              "Koshizuka & Oka 1996"},
             {"asymmetry",
              SurfaceDetectionType::Asymmetry,
-             "MPS_SURFACE_ASYMMETRY",
+             MPS_FORMULA(MPS_SURFACE_ASYMMETRY),
              {"beta", "alpha"},
              "Zhang & Wan 2011"},
         }};
