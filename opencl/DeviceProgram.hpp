@@ -1,7 +1,8 @@
 #pragma once
 // An OpenCL queue and program for a device, with the program's functions by
 // name and a launch helper: run("name", items, args...) sets the arguments in
-// order and launches ceil(items / workGroup) work-groups (inside opencl/ only). The
+// order and launches max(1, ceil(items / workGroup)) work-groups, so an empty
+// state still makes a valid launch (inside opencl/ only). The
 // context and the built program are shared by every DeviceProgram of the
 // process with the same device, sources and options.
 
@@ -37,7 +38,7 @@ class DeviceProgram {
     void run(const char* function, std::size_t items, const Args&... args) {
         cl::Kernel& k = functionNamed(function);
         setArgs(k, 0, args...);
-        const std::size_t groups = std::max<std::size_t>(1, (items + workGroup - 1) / workGroup);
+        const std::size_t groups = groupsFor(items);
         if (!profile_) {
             queue.enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(groups * workGroup),
                                        cl::NDRange(workGroup));
