@@ -78,11 +78,31 @@ if(PVBATCH AND XVFB_RUN AND PARAVIEW_PYTHON)
   set_tests_properties(paraview.opensDamBreak2D PROPERTIES LABELS io FIXTURES_REQUIRED damBreak2D_output)
 endif()
 
+# The errors of a finished run against its case's reference: one
+# implementation, used by the validation tests and, through caseMetrics, by
+# the run-time-against-error driver (benchmarks/runTimeVsError).
+add_library(mps_metrics validation/metrics/Curves.cpp validation/metrics/CaseOutput.cpp
+  validation/metrics/DamBreak2DMetrics.cpp validation/metrics/HydrostaticMetrics.cpp
+  validation/metrics/SphericTest2Metrics.cpp validation/metrics/CaseMetrics.cpp)
+target_include_directories(mps_metrics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/validation)
+target_link_libraries(mps_metrics PUBLIC mps)
+target_compile_definitions(mps_metrics PRIVATE MPS_VALIDATION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/validation/data")
+add_executable(caseMetrics validation/caseMetrics.cpp)
+target_link_libraries(caseMetrics PRIVATE mps_metrics)
+
+# The run-time-against-error driver (benchmarks/runTimeVsError) on its smallest grid.
+add_test(NAME driver.runTimeVsErrorSmoke
+         COMMAND ${CMAKE_COMMAND} -DDRIVER=${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/runTimeVsError/runTimeVsError
+                 -DSOLVER=$<TARGET_FILE:mpsSolver> -DMETRICS=$<TARGET_FILE:caseMetrics>
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/runTimeVsErrorSmoke -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/RunTimeVsErrorSmoke.cmake)
+set_tests_properties(driver.runTimeVsErrorSmoke PROPERTIES LABELS driver)
+
 # Whole tutorials against analytic and measured references (minutes, not seconds).
 mps_test(validation_tests validation
   validation/ValidationRun.cpp
   validation/DamBreakValidationTest.cpp
   validation/HydrostaticValidationTest.cpp)
+target_link_libraries(validation_tests PRIVATE mps_metrics)
 if(MPS_WITH_OPENCL)
   target_link_libraries(validation_tests PRIVATE mps_opencl)
 endif()

@@ -10,49 +10,15 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 
 #include "TestCase.hpp"
 #include "ValidationRun.hpp"
-#include "formulas/ParticleTypes.h"
+#include "metrics/DamBreak2DMetrics.hpp"
 
 using namespace mps;
 using namespace mps::test;
 
 namespace {
-
-constexpr double g = 9.81;
-
-// The farthest fluid particle that has a fluid neighbour within 2.1 l0 (lone
-// spray does not count), plus half a spacing: Z(0) = 1 exactly.
-double frontPosition(const Particles& p, double l0) {
-    std::vector<std::size_t> fluid;
-    for (std::size_t i = 0; i < p.size(); ++i)
-        if (p.type[i] == MPS_FLUID) fluid.push_back(i);
-    std::sort(fluid.begin(), fluid.end(), [&](std::size_t i, std::size_t j) { return p.x[i] > p.x[j]; });
-    for (std::size_t i : fluid) {
-        for (std::size_t j : fluid)
-            if (j != i && std::hypot(p.x[j] - p.x[i], p.y[j] - p.y[i]) < 2.1 * l0) return p.x[i] + l0 / 2;
-    }
-    return 0;
-}
-
-// The top of the continuous water column in the first column of particles
-// at the upstream wall (x < l0), as the contract's elevation measures it.
-double columnHeight(const Particles& p, double l0) {
-    std::vector<double> heights;
-    for (std::size_t i = 0; i < p.size(); ++i)
-        if (p.type[i] == MPS_FLUID && p.x[i] < l0) heights.push_back(p.y[i]);
-    std::sort(heights.begin(), heights.end());
-    if (heights.empty() || heights.front() > 2 * l0) return 0;
-    double top = heights.front();
-    for (double h : heights) {
-        if (h - top > 2 * l0) break;
-        top = h;
-    }
-    return top + l0 / 2;
-}
 
 // Pressure in a column of width a (wall at x = 0) and height H the instant
 // it is released (Laplace's equation: p = 0 on the top and the free side,
@@ -69,46 +35,33 @@ double initialDamBreakPressure(double x, double y, double a, double H, double rh
     return rho * gravity * sum;
 }
 
-struct Comparison {
-    CurveError frontRaw, frontFit, heightRaw, heightFit;
-};
-
-// Front and column height of every written state against Tables 2 and 6,
-// printed as a table.
-Comparison compareWithMartinMoyce(const TutorialRun& run, double a, double l0) {
-    std::vector<std::pair<double, double>> front, height;
-    for (const RestartState& s : run.states) {
-        front.emplace_back(s.time * std::sqrt(2 * g / a), frontPosition(s.particles, l0) / a);
-        height.emplace_back(s.time * std::sqrt(g / a), columnHeight(s.particles, l0) / (2 * a));
+// The comparison of every written state with Tables 2 and 6
+// (metrics/DamBreak2DMetrics.hpp), printed as a table.
+metrics::MartinMoyce compareWithMartinMoyce(const TutorialRun& run) {
+    const metrics::MartinMoyce c = metrics::compareWithMartinMoyce(run);
+    for (const RestartState& s : run.states)
         EXPECT_EQ(s.particles.size(), run.states.front().particles.size());
-    }
-    EXPECT_NEAR(front.front().second, 1.0, 1e-9);
-    const auto table2 = readValidationTable("mm1952_n2_2_front_table2.csv");
-    const auto table6 = readValidationTable("mm1952_n2_2_height_table6.csv");
-    const double tauEnd = height.back().first;
-    Comparison c;
-    c.frontRaw = compareCurves(front, table2, 3.0, 0);
-    c.frontFit = bestShift(front, table2, 3.0, 0.6);
-    c.heightRaw = compareCurves(height, table6, tauEnd, 0);
-    c.heightFit = bestShift(height, table6, tauEnd, 0.6);
+    EXPECT_NEAR(c.front.front().second, 1.0, 1e-9);
+    const auto table2 = metrics::readValidationTable("mm1952_n2_2_front_table2.csv");
+    const auto table6 = metrics::readValidationTable("mm1952_n2_2_height_table6.csv");
+    const double tauEnd = c.height.back().first;
     std::printf("%s on %s vs Martin & Moyce (n^2 = 2), a = %.3f m, l0 = a/%.0f:\n",
-                run.dir.filename().c_str(), run.backend.c_str(), a, a / l0);
+                run.dir.filename().c_str(), run.backend.c_str(), c.a, c.a / c.l0);
     std::printf("  front Z(T), T <= 3:   RMS %.4f (%d points); with delay dT = %.2f: RMS %.4f\n",
                 c.frontRaw.rms, c.frontRaw.points, c.frontFit.shift, c.frontFit.rms);
     std::printf("  height H(tau), tau <= %.2f: RMS %.4f (%d points); with delay dtau = %.2f: RMS %.4f\n",
                 tauEnd, c.heightRaw.rms, c.heightRaw.points, c.heightFit.shift, c.heightFit.rms);
     std::printf("  T      Z measured  Z simulated  Z simulated at T - dT\n");
     for (const auto& [T, Z] : table2) {
-        if (T <= 0 || T > front.back().first) continue;
-        std::printf("  %.2f   %.2f        %.3f        %.3f\n", T, Z, compareCurves(front, {{T, 0}}, 9, 0).rms,
-                    compareCurves(front, {{T, 0}}, 9, c.frontFit.shift).rms);
+        if (T <= 0 || T > c.front.back().first) continue;
+        std::printf("  %.2f   %.2f        %.3f        %.3f\n", T, Z, metrics::interpolate(c.front, T),
+                    metrics::interpolate(c.front, T - c.frontFit.shift));
     }
     std::printf("  tau    H measured  H simulated  H simulated at tau - dtau\n");
     for (const auto& [tau, H] : table6) {
         if (tau <= 0 || tau > tauEnd) continue;
-        std::printf("  %.2f   %.2f        %.3f        %.3f\n", tau, H,
-                    compareCurves(height, {{tau, 0}}, 99, 0).rms,
-                    compareCurves(height, {{tau, 0}}, 99, c.heightFit.shift).rms);
+        std::printf("  %.2f   %.2f        %.3f        %.3f\n", tau, H, metrics::interpolate(c.height, tau),
+                    metrics::interpolate(c.height, tau - c.heightFit.shift));
     }
     return c;
 }
@@ -121,7 +74,7 @@ Comparison compareWithMartinMoyce(const TutorialRun& run, double a, double l0) {
 //    bound 0.1, and the delay itself must come out in [0.15, 0.4];
 //  - column height: marks 1/18 = 0.056 apart, and the height at the wall is
 //    noisy in a particle method (splashes, a gap in the column): 0.08 either way.
-void expectWithinBounds(const Comparison& c) {
+void expectWithinBounds(const metrics::MartinMoyce& c) {
     EXPECT_GE(c.frontRaw.points, 10);
     EXPECT_LT(c.frontRaw.rms, 0.45);
     EXPECT_LT(c.frontFit.rms, 0.1);
@@ -139,7 +92,7 @@ class DamBreak2D : public testing::TestWithParam<std::string> {};
 TEST_P(DamBreak2D, FrontAndColumnHeightFollowMartinAndMoyce) {
     const TutorialRun run = runTutorial("damBreak2D", GetParam(), "writeInterval 0.005;\n");
     ASSERT_EQ(run.status, 0) << run.log.substr(run.log.size() > 3000 ? run.log.size() - 3000 : 0);
-    expectWithinBounds(compareWithMartinMoyce(run, 0.146, 0.00365));
+    expectWithinBounds(compareWithMartinMoyce(run));
 }
 
 // A column collapse written only from the contract, of another size and
@@ -172,19 +125,14 @@ TEST_P(DamBreak2D, AColumnOfAnotherSizeWrittenFromTheContract) {
     const TutorialRun run = runCase(dir, GetParam());
     ASSERT_EQ(run.status, 0) << run.log.substr(run.log.size() > 3000 ? run.log.size() - 3000 : 0);
     EXPECT_NEAR(run.states.back().time, 0.24, 1e-12);
-    expectWithinBounds(compareWithMartinMoyce(run, 0.1, 0.004));
+    expectWithinBounds(compareWithMartinMoyce(run));
     // The floor pressure in the first steps, before the column has moved,
     // against the potential-flow solution at t = 0+.
-    std::ifstream probe(dir / "postProcessing/floor/0/p");
-    std::string line;
+    const metrics::Series floor = metrics::readSeries(dir, "floor", "p");
     double sum = 0;
     int count = 0;
-    while (std::getline(probe, line)) {
-        if (line.empty() || line[0] == '#') continue;
-        double t, p;
-        std::istringstream(line) >> t >> p;
-        if (t >= 0.002 && t <= 0.006) sum += p, ++count;
-    }
+    for (std::size_t row = 0; row < floor.time.size(); ++row)
+        if (floor.time[row] >= 0.002 && floor.time[row] <= 0.006) sum += floor.columns[0][row], ++count;
     ASSERT_GT(count, 5);
     const double expected = initialDamBreakPressure(0.05, 0.006, 0.1, 0.2, 1000, 9.81);
     std::printf(

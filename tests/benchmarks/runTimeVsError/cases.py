@@ -1,0 +1,85 @@
+"""The cases of the run-time-against-error driver: for each, the tutorial it
+starts from, how its run is set up, the metrics (caseMetrics KIND, the same
+functions the validation tests assert on), which of them are errors to plot
+and the targets they must meet, and the grids of settings it is run over.
+
+A grid is a list of (label, changes) pairs: the changes from the tutorial's
+own settings (keys: spacing, precision, solver, preconditioner, tolerance,
+collision, viscosity, surface, kernel, laplacian), and the label that names
+the point in the plots. "precision" is ignored on the cpu reference, which
+is always double.
+"""
+
+
+def one_at_a_time(spacings, tolerances, extra=()):
+    """The tutorial's settings, then each setting changed alone."""
+    grid = [("tutorial", {})]
+    grid += [(f"spacing {s:g}", {"spacing": s}) for s in spacings]
+    grid += [(f"tolerance {t:g}", {"tolerance": t}) for t in tolerances]
+    grid += [
+        ("single", {"precision": "single"}),
+        ("other solver", {"solver": "other"}),
+        ("no collision", {"collision": False}),
+        ("no viscosity", {"viscosity": False}),
+        ("other surface", {"surface": "other"}),
+        ("original kernel", {"kernel": "original"}),
+        ("laplacian 2.1", {"laplacian": 2.1}),
+    ]
+    return grid + list(extra)
+
+
+CASES = {
+    # Still water 0.2 m deep (validation: HydrostaticTank2D.ProbesGiveTheHydrostaticPressure).
+    "hydrostaticTank2D": {
+        "tutorial": "hydrostaticTank2D",
+        "metrics": "hydrostatic",
+        "endTime": 0.5,
+        "controlDict": ["startFrom startTime;"],
+        "errors": ["pressureError", "pressureNoise", "spuriousSpeedRatio"],
+        # The validation test's bounds: probes within 3 %, speed below 0.2 m/s (0.14 sqrt(g h)).
+        "targets": {"pressureError": 0.03, "spuriousSpeedRatio": 0.2 / (9.81 * 0.2) ** 0.5},
+        "grids": {
+            "full": one_at_a_time([0.01, 0.0025], [1e-3, 1e-4, 1e-5, 1e-6]),
+            # The driver's own test: two cheap points, a few hundred steps.
+            "smoke": [("spacing 0.01", {"spacing": 0.01}),
+                      ("spacing 0.01, tolerance 1e-4", {"spacing": 0.01, "tolerance": 1e-4})],
+        },
+        "smokeEndTime": 0.12,
+        # What the smoke run must give, so that a broken metric fails it.
+        "smokeBounds": {"pressureError": 0.1, "pressureNoise": 0.2, "spuriousSpeedRatio": 0.5},
+    },
+    # Koshizuka & Oka's column collapse against Martin & Moyce (validation: DamBreak2D.FrontAndColumnHeight...).
+    "damBreak2D": {
+        "tutorial": "damBreak2D",
+        "metrics": "damBreak2D",
+        "endTime": 0.3,
+        "controlDict": ["writeInterval 0.005;"],
+        "errors": ["frontRMS", "frontRMSDelayed", "heightRMS"],
+        # The validation test's bounds.
+        "targets": {"frontRMS": 0.45, "frontRMSDelayed": 0.1, "heightRMS": 0.08},
+        "grids": {
+            "full": one_at_a_time([0.146 / 30, 0.146 / 60], [1e-3, 1e-4, 1e-5, 1e-6]),
+        },
+    },
+    # SPHERIC Test 2 (Kleefsman et al. 2005): P1 on the box, H2 and H4, to 0.65 s (0.2 s past the impact).
+    "damBreak3D": {
+        "tutorial": "damBreak3D",
+        "metrics": "spheric2",
+        "endTime": 0.65,
+        "controlDict": ["writeInterval 0.05;", "purgeWrite 1;"],
+        "errors": ["p1PeakError", "p1MeanError", "h2RMS", "h4RMS"],
+        # Issue 11's targets for P1: within 10 % of the measured peak and mean.
+        "targets": {"p1PeakError": 0.1, "p1MeanError": 0.1},
+        "grids": {
+            "gpu": [
+                ("tutorial", {}),
+                ("double", {"precision": "double"}),
+                ("tolerance 1e-4", {"tolerance": 1e-4}),
+                ("tolerance 1e-8", {"tolerance": 1e-8}),
+                ("no collision", {"collision": False}),
+                ("spacing 0.02", {"spacing": 0.02}),
+                ("other solver", {"solver": "other"}),
+            ],
+        },
+    },
+}

@@ -1,0 +1,26 @@
+// caseMetrics KIND CASE_DIR: the errors of a finished run against its
+// case's reference (metrics/CaseMetrics.hpp), one "name value" line each,
+// for tests/benchmarks/runTimeVsError. Exit status 1 with a message where
+// the output cannot be read.
+
+#include "metrics/CaseMetrics.hpp"
+
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+int main(int argc, char** argv) {
+    if (argc != 3) {
+        std::cerr << "Usage: caseMetrics hydrostatic|damBreak2D|spheric2 CASE_DIR\n";
+        return 1;
+    }
+    try {
+        const auto run = mps::metrics::readCaseOutput(argv[2]);
+        for (const auto& [name, value] : mps::metrics::caseMetrics(argv[1], run))
+            std::printf("%s %.9g\n", name.c_str(), value);
+        return 0;
+    } catch (const std::exception& e) {
+        std::cerr << "Error: " << e.what() << "\n";
+        return 1;
+    }
+}

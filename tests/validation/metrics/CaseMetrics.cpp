@@ -1,0 +1,51 @@
+#include "CaseMetrics.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "DamBreak2DMetrics.hpp"
+#include "HydrostaticMetrics.hpp"
+#include "SphericTest2Metrics.hpp"
+
+namespace mps::metrics {
+
+NamedValues caseMetrics(const std::string& kind, const CaseOutput& run) {
+    if (kind == "hydrostatic") {
+        std::string probes;
+        for (const auto& f : run.c.control.functions)
+            if (f.type == "probes" && probes.empty()) probes = f.name;
+        const Hydrostatic h = compareWithHydrostatic(run, probes, hydrostaticSettling);
+        double error = 0, noise = 0, zeros = 0;
+        for (const ProbeStatistics& p : h.probes) {
+            error = std::max(error, std::fabs(p.mean / p.expected - 1));
+            noise = std::max(noise, p.noise);
+            zeros = std::max(zeros, p.zeroFraction);
+        }
+        if (h.samples == 0) error = noise = NAN;
+        return {{"pressureError", error},
+                {"pressureNoise", noise},
+                {"zeroSamples", zeros},
+                {"spuriousSpeed", h.largestSpeed},
+                {"spuriousSpeedRatio", h.largestSpeed / h.waveSpeed},
+                {"fluidOutside", static_cast<double>(h.outside)}};
+    }
+    if (kind == "damBreak2D") {
+        const MartinMoyce m = compareWithMartinMoyce(run);
+        return {{"frontRMS", m.frontRaw.rms},
+                {"frontRMSDelayed", m.frontFit.rms},
+                {"frontDelay", m.frontFit.shift},
+                {"heightRMS", m.heightRaw.rms},
+                {"heightRMSDelayed", m.heightFit.rms}};
+    }
+    if (kind == "spheric2") {
+        const SphericTest2 s = compareWithSphericTest2(run);
+        return {{"p1PeakError", s.p1.peak / s.p1Measured.peak - 1},
+                {"p1MeanError", s.p1.mean / s.p1Measured.mean - 1},
+                {"p1ImpactDelay", s.p1.impact - s.p1Measured.impact},
+                {"h2RMS", s.h2.rms},
+                {"h4RMS", s.h4.rms}};
+    }
+    throw std::invalid_argument("unknown metrics '" + kind + "'; valid: hydrostatic damBreak2D spheric2");
+}
+
+}  // namespace mps::metrics

@@ -1,0 +1,27 @@
+#pragma once
+// The named errors of a finished run against its case's reference, as the
+// run-time-against-error driver (tests/benchmarks/runTimeVsError) records
+// them: the same functions the validation tests assert on.
+//   hydrostatic  pressureError (largest |mean/expected - 1| over the probes),
+//                pressureNoise (largest std/mean), zeroSamples (largest fraction of samples exactly 0),
+//                spuriousSpeed (m/s) and spuriousSpeedRatio (over sqrt(g h)), fluidOutside
+//   damBreak2D   frontRMS, frontRMSDelayed, frontDelay, heightRMS, heightRMSDelayed
+//   spheric2     p1PeakError, p1MeanError (relative), p1ImpactDelay (s), h2RMS, h4RMS (m)
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "CaseOutput.hpp"
+
+namespace mps::metrics {
+
+using NamedValues = std::vector<std::pair<std::string, double>>;
+
+// `kind` is one of the three above; another is an error listing them.
+NamedValues caseMetrics(const std::string& kind, const CaseOutput& run);
+
+// The settling time of the still-water statistics, s.
+constexpr double hydrostaticSettling = 0.1;
+
+}  // namespace mps::metrics

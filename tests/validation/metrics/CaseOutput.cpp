@@ -1,0 +1,70 @@
+#include "CaseOutput.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <stdexcept>
+
+namespace mps::metrics {
+
+namespace fs = std::filesystem;
+
+CaseOutput readCaseOutput(const fs::path& dir) {
+    CaseOutput out;
+    out.dir = dir;
+    out.c = readCase(dir);
+    if (fs::is_directory(dir / "restart"))
+        for (const auto& e : fs::directory_iterator(dir / "restart"))
+            if (e.path().extension() == ".state") out.states.push_back(readRestart(e.path()));
+    std::sort(out.states.begin(), out.states.end(),
+              [](const RestartState& a, const RestartState& b) { return a.time < b.time; });
+    std::ifstream log(dir / "log.mpsSolver");
+    std::ostringstream text;
+    text << log.rdbuf();
+    out.log = text.str();
+    return out;
+}
+
+Series readSeries(const fs::path& dir, const std::string& name, const std::string& field) {
+    const fs::path folder = dir / "postProcessing" / name;
+    if (!fs::is_directory(folder)) throw std::runtime_error("no " + folder.string());
+    std::vector<fs::path> starts;
+    for (const auto& e : fs::directory_iterator(folder)) starts.push_back(e.path());
+    std::sort(starts.begin(), starts.end(), [](const fs::path& a, const fs::path& b) {
+        return std::stod(a.filename()) < std::stod(b.filename());
+    });
+    if (starts.empty()) throw std::runtime_error("no start time under " + folder.string());
+    std::ifstream in(starts.front() / field);
+    if (!in) throw std::runtime_error("cannot read " + (starts.front() / field).string());
+    Series s;
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream fields(line);
+        double t, v;
+        fields >> t;
+        s.time.push_back(t);
+        for (std::size_t k = 0; fields >> v; ++k) {
+            if (s.columns.size() <= k) s.columns.resize(k + 1);
+            s.columns[k].push_back(v);
+        }
+    }
+    return s;
+}
+
+double largestFluidSpeed(const std::string& log) {
+    double fastest = 0;
+    const std::regex speed(R"(max fluid speed ([0-9.eE+-]+|inf|nan) m/s)");
+    for (auto it = std::sregex_iterator(log.begin(), log.end(), speed); it != std::sregex_iterator(); ++it)
+        fastest = std::max(fastest, std::stod((*it)[1]));
+    return fastest;
+}
+
+const RegionSettings& fluidRegion(const Case& c) {
+    for (const auto& r : c.particles.regions)
+        if (r.fluid) return r;
+    throw std::runtime_error("the case has no fluid region");
+}
+
+}  // namespace mps::metrics

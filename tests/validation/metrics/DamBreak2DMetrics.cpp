@@ -1,0 +1,57 @@
+#include "DamBreak2DMetrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "formulas/ParticleTypes.h"
+
+namespace mps::metrics {
+
+double frontPosition(const Particles& p, double l0) {
+    std::vector<std::size_t> fluid;
+    for (std::size_t i = 0; i < p.size(); ++i)
+        if (p.type[i] == MPS_FLUID) fluid.push_back(i);
+    std::sort(fluid.begin(), fluid.end(), [&](std::size_t i, std::size_t j) { return p.x[i] > p.x[j]; });
+    for (std::size_t i : fluid) {
+        for (std::size_t j : fluid)
+            if (j != i && std::hypot(p.x[j] - p.x[i], p.y[j] - p.y[i]) < 2.1 * l0) return p.x[i] + l0 / 2;
+    }
+    return 0;
+}
+
+double columnHeight(const Particles& p, double l0) {
+    std::vector<double> heights;
+    for (std::size_t i = 0; i < p.size(); ++i)
+        if (p.type[i] == MPS_FLUID && p.x[i] < l0) heights.push_back(p.y[i]);
+    std::sort(heights.begin(), heights.end());
+    if (heights.empty() || heights.front() > 2 * l0) return 0;
+    double top = heights.front();
+    for (double h : heights) {
+        if (h - top > 2 * l0) break;
+        top = h;
+    }
+    return top + l0 / 2;
+}
+
+MartinMoyce compareWithMartinMoyce(const CaseOutput& run) {
+    constexpr double g = 9.81;
+    const RegionSettings& water = fluidRegion(run.c);
+    MartinMoyce m;
+    m.a = water.max[0] - water.min[0];
+    m.l0 = run.c.particles.spacing;
+    for (const RestartState& s : run.states) {
+        m.front.emplace_back(s.time * std::sqrt(2 * g / m.a), frontPosition(s.particles, m.l0) / m.a);
+        m.height.emplace_back(s.time * std::sqrt(g / m.a), columnHeight(s.particles, m.l0) / (2 * m.a));
+    }
+    if (m.front.empty()) return m;
+    const auto table2 = readValidationTable("mm1952_n2_2_front_table2.csv");
+    const auto table6 = readValidationTable("mm1952_n2_2_height_table6.csv");
+    const double tauEnd = m.height.back().first;
+    m.frontRaw = compareCurves(m.front, table2, 3.0, 0);
+    m.frontFit = bestShift(m.front, table2, 3.0, 0.6);
+    m.heightRaw = compareCurves(m.height, table6, tauEnd, 0);
+    m.heightFit = bestShift(m.height, table6, tauEnd, 0.6);
+    return m;
+}
+
+}  // namespace mps::metrics

@@ -1,0 +1,32 @@
+#pragma once
+// A 2D column collapse against Martin & Moyce (1952), n^2 = 2 (a column of
+// width a and height 2a): the surge front Z = z/a against T = t sqrt(2g/a)
+// (Table 2) and the residual column height H = eta/(2a) against
+// tau = t sqrt(g/a) (Table 6), without and with a fitted gate-release delay
+// (the experiment's gate took time to open, so simulations lead it).
+
+#include "CaseOutput.hpp"
+#include "Curves.hpp"
+
+namespace mps::metrics {
+
+// The farthest fluid particle that has a fluid neighbour within 2.1 l0 (lone
+// spray does not count), plus half a spacing: Z(0) = 1 exactly.
+double frontPosition(const Particles& p, double l0);
+
+// The top of the continuous water column in the first column of particles
+// at the upstream wall (x < l0), as the contract's elevation measures it.
+double columnHeight(const Particles& p, double l0);
+
+struct MartinMoyce {
+    double a = 0, l0 = 0;             // column width and spacing, m
+    Curve front, height;              // simulated Z(T) and H(tau), one point per written state
+    CurveError frontRaw, frontFit;    // T <= 3, the delay in [0, 0.6]
+    CurveError heightRaw, heightFit;  // tau up to the end of the run
+};
+
+// Every written state of a column collapse (the column is the case's fluid
+// region, its wall at x = its min) against Tables 2 and 6.
+MartinMoyce compareWithMartinMoyce(const CaseOutput& run);
+
+}  // namespace mps::metrics
