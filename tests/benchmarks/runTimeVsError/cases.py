@@ -3,17 +3,20 @@ starts from, how its run is set up, the metrics (caseMetrics KIND, the same
 functions the validation tests assert on), which of them are errors to plot
 and the targets they must meet, and the grids of settings it is run over.
 
-A grid is a list of (label, changes) pairs: the changes from the tutorial's
-own settings (keys: spacing, precision, solver, preconditioner, tolerance,
-collision, viscosity, surface, kernel, laplacian), and the label that names
-the point in the plots. "precision" is ignored on the cpu reference, which
-is always double.
+A grid is a list of (label, changes) pairs: the changes from the settings
+the grid is made around (keys: spacing, precision, solver, preconditioner,
+tolerance, collision, viscosity, surface, kernel, laplacian), and the label
+that names the point in the plots. "precision" is ignored on the cpu
+reference, which is always double. A case's "around" are the settings its
+tutorial had when its grid was first run, before the tutorial's defaults were
+taken from the grid's front: changing a tutorial changes neither its grid nor
+its CSV.
 """
 
 
 def one_at_a_time(spacings, tolerances, extra=()):
-    """The tutorial's settings, then each setting changed alone."""
-    grid = [("tutorial", {})]
+    """The settings the grid is made around, then each setting changed alone."""
+    grid = [("old default", {})]
     grid += [(f"spacing {s:g}", {"spacing": s}) for s in spacings]
     grid += [(f"tolerance {t:g}", {"tolerance": t}) for t in tolerances]
     grid += [
@@ -32,6 +35,9 @@ CASES = {
     # Still water 0.2 m deep (validation: HydrostaticTank2D.ProbesGiveTheHydrostaticPressure).
     "hydrostaticTank2D": {
         "tutorial": "hydrostaticTank2D",
+        "around": {"spacing": 0.005, "precision": "double", "solver": "CG", "preconditioner": "Jacobi",
+                   "tolerance": 1e-8, "collision": True, "surface": "asymmetry", "kernel": "improved",
+                   "laplacian": 3.1, "viscosity": True},
         "metrics": "hydrostatic",
         "endTime": 0.5,
         "controlDict": ["startFrom startTime;"],
@@ -39,7 +45,10 @@ CASES = {
         # The validation test's bounds: probes within 3 %, speed below 0.2 m/s (0.14 sqrt(g h)).
         "targets": {"pressureError": 0.03, "spuriousSpeedRatio": 0.2 / (9.81 * 0.2) ** 0.5},
         "grids": {
-            "full": one_at_a_time([0.01, 0.0025], [1e-3, 1e-4, 1e-5, 1e-6]),
+            "full": one_at_a_time([0.01, 0.0025], [1e-3, 1e-4, 1e-5, 1e-6], extra=[
+                # The two that paid for themselves alone, together.
+                ("laplacian 2.1, tolerance 1e-4", {"laplacian": 2.1, "tolerance": 1e-4}),
+            ]),
             # The driver's own test: two cheap points, a few hundred steps.
             "smoke": [("spacing 0.01", {"spacing": 0.01}),
                       ("spacing 0.01, tolerance 1e-4", {"spacing": 0.01, "tolerance": 1e-4})],
@@ -51,6 +60,9 @@ CASES = {
     # Koshizuka & Oka's column collapse against Martin & Moyce (validation: DamBreak2D.FrontAndColumnHeight...).
     "damBreak2D": {
         "tutorial": "damBreak2D",
+        "around": {"spacing": 0.00365, "precision": "double", "solver": "BiCGSTAB", "preconditioner": "Jacobi",
+                   "tolerance": 1e-8, "collision": True, "surface": "asymmetry", "kernel": "improved",
+                   "laplacian": 3.1, "viscosity": True},
         "metrics": "damBreak2D",
         "endTime": 0.3,
         "controlDict": ["writeInterval 0.005;"],
@@ -64,6 +76,9 @@ CASES = {
     # SPHERIC Test 2 (Kleefsman et al. 2005): P1 on the box, H2 and H4, to 0.65 s (0.2 s past the impact).
     "damBreak3D": {
         "tutorial": "damBreak3D",
+        "around": {"spacing": 0.0125, "precision": "single", "solver": "CG", "preconditioner": "Jacobi",
+                   "tolerance": 1e-6, "collision": True, "surface": "asymmetry", "kernel": "improved",
+                   "laplacian": 3.1, "viscosity": True},
         "metrics": "spheric2",
         "endTime": 0.65,
         "controlDict": ["writeInterval 0.05;", "purgeWrite 1;"],
@@ -71,14 +86,17 @@ CASES = {
         # Issue 11's targets for P1: within 10 % of the measured peak and mean.
         "targets": {"p1PeakError": 0.1, "p1MeanError": 0.1},
         "grids": {
-            "gpu": [
-                ("tutorial", {}),
-                ("double", {"precision": "double"}),
+            # In the order they matter, for a GPU call that may end before the grid does.
+            "full": [
+                ("old default", {}),
                 ("tolerance 1e-4", {"tolerance": 1e-4}),
-                ("tolerance 1e-8", {"tolerance": 1e-8}),
-                ("no collision", {"collision": False}),
+                ("tolerance 1e-3", {"tolerance": 1e-3}),
                 ("spacing 0.02", {"spacing": 0.02}),
+                ("no collision", {"collision": False}),
                 ("other solver", {"solver": "other"}),
+                ("double", {"precision": "double"}),
+                ("tolerance 1e-8", {"tolerance": 1e-8}),
+                ("spacing 0.01", {"spacing": 0.01}),
             ],
         },
     },

@@ -1,0 +1,26 @@
+#!/bin/bash
+# The run-time-against-error grids on a machine with a GPU (the lent device
+# machine, where the NVIDIA OpenCL platform needs an ICD file): builds
+# mpsSolver and caseMetrics (without VTK and SuiteSparse), then runs each
+# case's grid on the GPU, starting from the CSVs of the repository so that
+# runs already made are not made again. The CSVs and plots go to RESULTS;
+# `runTimeVsError CASE --merge RESULTS/CASE.csv` adds them to the repository's.
+#   [RESULTS=/tmp/rtve-results] tests/benchmarks/runTimeVsError/onDevice.sh [CASE...]
+set -uo pipefail
+here="$(cd "$(dirname "$0")" && pwd)"
+top="$(cd "$here/../../.." && pwd)"
+results="${RESULTS:-/tmp/rtve-results}"
+build=/tmp/build-runTimeVsError
+mkdir -p /tmp/icd && echo /usr/local/nvidia/lib64/libnvidia-opencl.so.1 > /tmp/icd/nvidia.icd &&
+    cp /etc/OpenCL/vendors/*.icd /tmp/icd/ && export OCL_ICD_VENDORS=/tmp/icd
+export POCL_CACHE_DIR=/tmp/pocl-cache
+nvidia-smi --query-gpu=name,memory.total --format=csv,noheader 2>/dev/null
+cmake -S "$top" -B "$build" -DCMAKE_BUILD_TYPE=Release -DMPS_WITH_VTK=OFF -DMPS_WITH_SUITESPARSE=OFF > /dev/null &&
+    cmake --build "$build" --target mpsSolver caseMetrics -j 16 > "$build.log" 2>&1 || { tail -30 "$build.log"; exit 1; }
+mkdir -p "$results"
+for csv in "$here"/*.csv; do [ -e "$results/$(basename "$csv")" ] || cp "$csv" "$results/"; done
+[ $# -gt 0 ] || set -- damBreak3D hydrostaticTank2D damBreak2D
+for case in "$@"; do
+    "$here/runTimeVsError" "$case" --devices gpu --solver "$build/solvers/mpsSolver/mpsSolver" \
+        --metrics "$build/tests/caseMetrics" --out "$results" --work /tmp/runTimeVsError --timeout 300
+done
