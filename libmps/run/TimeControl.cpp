@@ -10,13 +10,19 @@ namespace {
 constexpr double maxGrowth = 1.2;
 // Times closer than this fraction of a step are the same time.
 constexpr double timeTolerance = 1e-9;
+// The end closer than this fraction of a step is reached. It is wider than
+// timeTolerance because a fixed step's time adds up rounding, about 1.5e-9 of
+// a step after 15,000 steps of 2e-4 s to 3 s, and the step that would cover
+// the rest (3e-13 s) gives a pressure source of 1/dt^2: 4.7e5 m/s in the last
+// state of a still tank. A thousandth covers a million steps' rounding.
+constexpr double endTolerance = 1e-3;
 }  // namespace
 
 TimeControl::TimeControl(const ControlSettings& control, double spacing, double time, long step,
                          double deltaT)
     : control_(control), spacing_(spacing), time_(time), step_(step), deltaT_(deltaT) {}
 
-bool TimeControl::finished() const { return time_ >= control_.endTime - timeTolerance * deltaT_; }
+bool TimeControl::finished() const { return time_ >= control_.endTime - endTolerance * deltaT_; }
 
 double TimeControl::nextWriteTime() const {
     const double interval = control_.writeInterval;
@@ -43,10 +49,16 @@ double TimeControl::nextDeltaT(double maxSpeed) {
             dt = 0.5 * toWrite;
         }
     }
-    // The end within rounding of a step away is reached by that step itself, so
-    // that a run stopped there and resumed takes the same steps as one that goes on.
+    // The end within endTolerance of a step away is reached by that step itself,
+    // so that a run stopped there and resumed takes the same steps as one that
+    // goes on. An end between one and two steps away is reached in two equal
+    // steps: no step is shorter than half of deltaT, whose pressure source
+    // (1/dt^2) would throw the particles.
     const double toEnd = control_.endTime - time_;
-    if (toEnd < dt * (1 - timeTolerance)) dt = toEnd;
+    if (toEnd < dt * (1 - endTolerance))
+        dt = toEnd;
+    else if (toEnd > dt * (1 + endTolerance) && toEnd < 2 * dt)
+        dt = 0.5 * toEnd;
     stepTaken_ = dt;
     courant_ = maxSpeed * dt / spacing_;
     return dt;
@@ -58,7 +70,7 @@ void TimeControl::advance() {
     time_ = landsOnWrite_ ? writeAt : time_ + stepTaken_;
     // Times within rounding of a write time or the end are those times.
     if (control_.writeByRunTime && std::fabs(time_ - writeAt) <= timeTolerance * stepTaken_) time_ = writeAt;
-    if (std::fabs(time_ - control_.endTime) <= timeTolerance * stepTaken_) time_ = control_.endTime;
+    if (std::fabs(time_ - control_.endTime) <= endTolerance * stepTaken_) time_ = control_.endTime;
     ++step_;
     if (control_.writeByRunTime)
         writeNow_ = landsOnWrite_ || (before < writeAt - timeTolerance * stepTaken_ &&

@@ -78,3 +78,38 @@ TEST(TimeControl, CourantNumberOfTheStep) {
     clock.nextDeltaT(2.0);
     EXPECT_DOUBLE_EQ(clock.courant(), 2.0 * 0.001 / 0.01);
 }
+
+TEST(TimeControl, ALongFixedStepRunEndsOnItsLastStep) {
+    // 15,000 steps of 2e-4 s add up to 3 s less 3e-13 s of rounding: that is
+    // the end, not a step of 3e-13 s (whose pressure source, 1/dt^2, threw a
+    // still tank's particles at 4.7e5 m/s in its last state).
+    ControlSettings c;
+    c.endTime = 3;
+    c.deltaT = 2e-4;
+    c.writeInterval = 100000;
+    std::vector<double> steps;
+    auto times = writeTimes(c, 0, &steps);
+    EXPECT_EQ(steps.size(), 15000u);
+    for (double dt : steps) ASSERT_EQ(dt, 2e-4);
+    ASSERT_EQ(times.size(), 1u);
+    EXPECT_EQ(times.back(), 3.0);
+}
+
+TEST(TimeControl, AnEndBetweenStepsIsReachedInTwoEqualSteps) {
+    for (bool adjust : {false, true}) {
+        ControlSettings c;
+        c.endTime = 0.30001;  // 1500.05 steps of 2e-4 s
+        c.deltaT = 2e-4;
+        c.adjustTimeStep = adjust;
+        c.maxCo = 1;
+        c.maxDeltaT = 2e-4;
+        c.writeInterval = 100000;
+        std::vector<double> steps;
+        auto times = writeTimes(c, 0.1, &steps);
+        EXPECT_EQ(times.back(), 0.30001) << "adjustTimeStep " << adjust;
+        for (double dt : steps) EXPECT_GE(dt, 1e-4) << "adjustTimeStep " << adjust;
+        ASSERT_GE(steps.size(), 2u);
+        EXPECT_NEAR(steps[steps.size() - 1], 1.05e-4, 1e-12);
+        EXPECT_NEAR(steps[steps.size() - 2], 1.05e-4, 1e-12);
+    }
+}
