@@ -175,18 +175,26 @@ TEST(OpenClBackend, SolversAgreeWithTheDirectSolve) {
             }
 }
 
+// A tutorial with its pressure solved to `tolerance` instead of its own
+// (1e-3 and 1e-4, from RESULTS.md's run time against error: enough for the
+// flow, too loose to compare two backends' last digits).
+static CaseSetup solvedTo(double tolerance, CaseSetup s) {
+    s.k.model.solver.tolerance = tolerance;
+    return s;
+}
+
 // Whole steps of the tutorials. Both solve the pressure to 1e-8 but stop at
 // different iterates (different sums, Eigen vs the device programs), so they
 // differ by up to ~1e-8 cond(A) in p; positions move by dt^2/rho grad p.
 TEST(OpenClBackend, DamBreakStepsMatchTheReferenceInDouble) {
-    const Difference d = runBoth(CaseSetup(tutorial("damBreak2D")), 40, 2e-4, "double");
+    const Difference d = runBoth(solvedTo(1e-8, CaseSetup(tutorial("damBreak2D"))), 40, 2e-4, "double");
     EXPECT_LT(d.position, 1e-9);
     EXPECT_LT(d.velocity, 1e-6);
     EXPECT_LT(d.pressure, 1e-5);
 }
 
 TEST(OpenClBackend, HydrostaticStepsMatchTheReferenceInDouble) {
-    const Difference d = runBoth(CaseSetup(tutorial("hydrostaticTank2D")), 40, 2e-4, "double");
+    const Difference d = runBoth(solvedTo(1e-8, CaseSetup(tutorial("hydrostaticTank2D"))), 40, 2e-4, "double");
     EXPECT_LT(d.position, 1e-9);
     EXPECT_LT(d.velocity, 1e-6);
     EXPECT_LT(d.pressure, 1e-5);
@@ -195,7 +203,7 @@ TEST(OpenClBackend, HydrostaticStepsMatchTheReferenceInDouble) {
 // In single precision positions are rounded to float every step (3e-6 l0 at
 // x ~ 0.3 m) and the matrix to 1e-7: after 40 steps ~1e-4 l0.
 TEST(OpenClBackend, DamBreakStepsMatchTheReferenceInSingle) {
-    const Difference d = runBoth(CaseSetup(tutorial("damBreak2D")), 40, 2e-4, "single");
+    const Difference d = runBoth(solvedTo(1e-8, CaseSetup(tutorial("damBreak2D"))), 40, 2e-4, "single");
     EXPECT_LT(d.position, 1e-3);
     EXPECT_LT(d.velocity, 1e-2);
     EXPECT_LT(d.pressure, 1e-2);

@@ -42,7 +42,7 @@ TEST_P(HydrostaticTank2D, ProbesGiveTheHydrostaticPressure) {
     }
     // Fluid at rest; what moves is the MPS free surface, whose particles get
     // half the support of an interior particle (p = 0 on them), and the
-    // corners where it meets the walls: 0.16 m/s by 0.5 s in this run.
+    // corners where it meets the walls: 0.154 m/s by 0.5 s in this run.
     // The bound is 0.2 m/s, 14 % of the shallow-water wave speed sqrt(g h) = 1.4 m/s.
     EXPECT_LT(h.largestSpeed, 0.2);
 }
