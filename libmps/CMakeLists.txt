@@ -33,6 +33,7 @@ add_library(mps
   io/PhaseTimers.cpp
   run/TimeControl.cpp
   run/FunctionObjects.cpp
+  run/TimeWindowMean.cpp
   run/Simulation.cpp
 )
 target_include_directories(mps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -44,12 +44,16 @@ FunctionObjectSettings readFunction(const Entry& entry) {
     f.where = entry.where;
     f.type = d.getChoice("type", {"probes", "elevation"});
     if (f.type == "probes") {
-        d.checkKeys({"type", "fields", "probeLocations", "radius"});
+        d.checkKeys({"type", "fields", "probeLocations", "radius", "window"});
         f.fields = d.getWordList("fields");
         for (const auto& field : f.fields)
             if (field != "p")
                 throw InputError(d.lookup("fields").where, "unknown probe field '" + field + "'; valid: p");
         f.locations = readLocations(d, "probeLocations", 2);
+        if (d.found("window")) {
+            f.window = d.getScalar("window");
+            if (f.window < 0) throw InputError(d.lookup("window").where, "window must be >= 0 (seconds)");
+        }
     } else {
         d.checkKeys({"type", "locations", "radius"});
         f.locations = readLocations(d, "locations", 1);

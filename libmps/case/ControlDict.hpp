@@ -22,6 +22,7 @@ struct FunctionObjectSettings {
     std::vector<std::string> fields;  // probes: (p)
     std::vector<Vector3> locations;
     double radius = -1;  // m; negative: 2.1 spacings
+    double window = 0;   // s; probes: each row the mean over the last window (0: the step's own value)
     SourceLocation where;
 };
 

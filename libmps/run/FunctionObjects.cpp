@@ -9,6 +9,7 @@
 #include "formulas/ParticleTypes.h"
 #include "io/TimeName.hpp"
 #include "mps/KernelWeight.hpp"
+#include "run/TimeWindowMean.hpp"
 
 namespace mps {
 
@@ -58,10 +59,15 @@ class ProbesFormatFile : public FunctionObject {
 
 class Probes : public ProbesFormatFile {
   public:
-    Probes(const Case& c, const FunctionObjectSettings& f, double t0) : ProbesFormatFile(c, f, t0, "p") {}
+    Probes(const Case& c, const FunctionObjectSettings& f, double t0)
+        : ProbesFormatFile(c, f, t0, "p"), mean_(f.window, t0) {}
     void execute(double time, ParticleSampler& particles) override {
-        writeRow(time, probePressures(case_, settings_, particles));
+        const std::vector<double> values = probePressures(case_, settings_, particles);
+        writeRow(time, settings_.window > 0 ? mean_.add(time, values) : values);
     }
+
+  private:
+    TimeWindowMean mean_;  // from the run's first step: a restart starts it afresh
 };
 
 class Elevation : public ProbesFormatFile {

@@ -99,3 +99,42 @@ TEST(FunctionObjects, FilesUseTheProbesFormat) {
     EXPECT_EQ(elevation.rfind("# Probe 0 (0.045 0 0)\n", 0), 0u);
     EXPECT_NE(elevation.find("0.05\n"), std::string::npos);
 }
+
+TEST(Probes, AWindowWritesTheMeanOverTheLastWindowSeconds) {
+    // window 2 ms over steps of 1 ms: each step's value stands for the 1 ms up
+    // to it, so each row is the mean of its step's value and the one before,
+    // and the start's row (standing for no interval) counts for none.
+    Hydrostatic h("probe-window",
+                  "pr { type probes; fields (p); probeLocations ((0.045 0.025 0)); window 0.002; }\n");
+    const double p0 = 1000 * 9.81 * (0.05 - 0.025);
+    {
+        auto objects = makeFunctionObjects(h.c, 0);
+        for (int k = 0; k <= 3; ++k) {
+            for (std::size_t i = 0; i < h.p.size(); ++i)
+                if (h.p.type[i] == 0) h.p.p[i] = (k + 1) * 1000 * 9.81 * (0.05 - h.p.y[i]);
+            objects[0]->execute(0.001 * k, h.sampler);
+        }
+    }
+    std::istringstream rows(test::readText(h.c.dir / "postProcessing/pr/0/p"));
+    std::string line;
+    for (int k = 0; k < 3; ++k) std::getline(rows, line);    // the header of one probe
+    const double want[] = {p0, 2 * p0, 2.5 * p0, 3.5 * p0};  // the first row is the start's own value
+    for (double w : want) {
+        double t, p;
+        rows >> t >> p;
+        EXPECT_NEAR(p, w, 1e-9) << "t = " << t;
+    }
+}
+
+TEST(Probes, ANegativeWindowIsAnError) {
+    auto files = test::smallCase2D();
+    files["system/controlDict"] +=
+        "functions {\npr { type probes; fields (p); probeLocations ((0.045 0.025 0)); window -1; }\n}\n";
+    try {
+        readCase(test::writeCase("probe-window-negative", files));
+        FAIL() << "a negative window was accepted";
+    } catch (const std::exception& e) {
+        EXPECT_NE(std::string(e.what()).find("window must be >= 0"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("controlDict"), std::string::npos) << e.what();
+    }
+}

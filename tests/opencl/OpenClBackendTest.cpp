@@ -194,7 +194,8 @@ TEST(OpenClBackend, DamBreakStepsMatchTheReferenceInDouble) {
 }
 
 TEST(OpenClBackend, HydrostaticStepsMatchTheReferenceInDouble) {
-    const Difference d = runBoth(solvedTo(1e-8, CaseSetup(tutorial("hydrostaticTank2D"))), 40, 2e-4, "double");
+    const Difference d =
+        runBoth(solvedTo(1e-8, CaseSetup(tutorial("hydrostaticTank2D"))), 40, 2e-4, "double");
     EXPECT_LT(d.position, 1e-9);
     EXPECT_LT(d.velocity, 1e-6);
     EXPECT_LT(d.pressure, 1e-5);
