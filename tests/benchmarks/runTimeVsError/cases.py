@@ -31,13 +31,17 @@ def one_at_a_time(spacings, tolerances, extra=()):
     return grid + list(extra)
 
 
+def seed_schemes(**case):
+    """The seed's models with Jacobi, as every tutorial had them, and the case's own settings."""
+    return {"preconditioner": "Jacobi", "collision": True, "surface": "asymmetry", "kernel": "improved",
+            "laplacian": 3.1, "viscosity": True, **case}
+
+
 CASES = {
     # Still water 0.2 m deep (validation: HydrostaticTank2D.ProbesGiveTheHydrostaticPressure).
     "hydrostaticTank2D": {
         "tutorial": "hydrostaticTank2D",
-        "around": {"spacing": 0.005, "precision": "double", "solver": "CG", "preconditioner": "Jacobi",
-                   "tolerance": 1e-8, "collision": True, "surface": "asymmetry", "kernel": "improved",
-                   "laplacian": 3.1, "viscosity": True},
+        "around": seed_schemes(spacing=0.005, precision="double", solver="CG", tolerance=1e-8),
         "metrics": "hydrostatic",
         "endTime": 0.5,
         "controlDict": ["startFrom startTime;"],
@@ -60,9 +64,7 @@ CASES = {
     # Koshizuka & Oka's column collapse against Martin & Moyce (validation: DamBreak2D.FrontAndColumnHeight...).
     "damBreak2D": {
         "tutorial": "damBreak2D",
-        "around": {"spacing": 0.00365, "precision": "double", "solver": "BiCGSTAB", "preconditioner": "Jacobi",
-                   "tolerance": 1e-8, "collision": True, "surface": "asymmetry", "kernel": "improved",
-                   "laplacian": 3.1, "viscosity": True},
+        "around": seed_schemes(spacing=0.00365, precision="double", solver="BiCGSTAB", tolerance=1e-8),
         "metrics": "damBreak2D",
         "endTime": 0.3,
         "controlDict": ["writeInterval 0.005;"],
@@ -76,9 +78,7 @@ CASES = {
     # SPHERIC Test 2 (Kleefsman et al. 2005): P1 on the box, H2 and H4, to 0.65 s (0.2 s past the impact).
     "damBreak3D": {
         "tutorial": "damBreak3D",
-        "around": {"spacing": 0.0125, "precision": "single", "solver": "CG", "preconditioner": "Jacobi",
-                   "tolerance": 1e-6, "collision": True, "surface": "asymmetry", "kernel": "improved",
-                   "laplacian": 3.1, "viscosity": True},
+        "around": seed_schemes(spacing=0.0125, precision="single", solver="CG", tolerance=1e-6),
         "metrics": "spheric2",
         "endTime": 0.65,
         "controlDict": ["writeInterval 0.05;", "purgeWrite 1;"],
