@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace mps {
 
@@ -12,7 +11,7 @@ std::vector<double> TimeWindowMean::add(double time, const std::vector<double>& 
     const double start = time - window_;
     while (samples_.size() > 1 && samples_.front().to <= start) samples_.pop_front();
 
-    std::vector<double> means(values.size(), std::numeric_limits<double>::quiet_NaN());
+    std::vector<double> means(values.size());
     for (std::size_t k = 0; k < values.size(); ++k) {
         double sum = 0, weight = 0;
         for (const Sample& s : samples_) {
@@ -22,7 +21,8 @@ std::vector<double> TimeWindowMean::add(double time, const std::vector<double>& 
                 weight += w;
             }
         }
-        // The run's first row (at its start time) stands for no interval: its own value.
+        // No finite value with an interval in the window: the step's own value,
+        // nan where dry, or the start's row, which stands for no interval.
         means[k] = weight > 0 ? sum / weight : values[k];
     }
     return means;
