@@ -7,7 +7,14 @@
  *  - minimum (Koshizuka & Oka 1996): D/n0 sum_j (p_j - p_min,i) r_ij/|r_ij|^2 W,
  *    p_min,i the lowest pressure of i and those neighbours: repulsive only;
  *  - symmetric: D/n0 sum_j (p_j + p_i) r_ij/|r_ij|^2 W, which conserves
- *    momentum between fluid particles. */
+ *    momentum between fluid particles;
+ *  - corrected (Khayyer & Gotoh 2011): C_i sum_j (p_j - p_i) r_ij/|r_ij|^2 W
+ *    with the corrective matrix C_i = (sum_j W r_ij (x) r_ij / |r_ij|^2)^-1
+ *    over the same neighbours, so the gradient of a linear field is exact
+ *    whatever the particles' arrangement; on the interior of a lattice C_i is
+ *    D/n0 times the identity and this is the model of Eq. 5. Where the
+ *    neighbours do not span every direction (a particle with neighbours on a
+ *    line) C_i does not exist and the uncorrected D/n0 is taken. */
 #ifndef MPS_FORMULAS_PRESSURE_GRADIENT_H
 #define MPS_FORMULAS_PRESSURE_GRADIENT_H
 
@@ -17,6 +24,11 @@
 
 #define MPS_GRADIENT_MINIMUM 0
 #define MPS_GRADIENT_SYMMETRIC 1
+#define MPS_GRADIENT_CORRECTED 2
+
+/* Below this det of the matrix, relative to (its trace / D)^D, the matrix is
+ * taken as singular: its eigenvalues differ by more than ~400 times. */
+#define MPS_CORRECTION_SINGULAR 1e-2
 
 /* D / n0 of the gradient model, n0 at the gradient radius */
 MPS_INLINE mps_real mps_gradient_scale(int dimensions, mps_real n0) { return dimensions / n0; }
@@ -24,11 +36,15 @@ MPS_INLINE mps_real mps_gradient_scale(int dimensions, mps_real n0) { return dim
 /* Whether the gradient with id `scheme` takes p_min over the neighbours. */
 MPS_INLINE bool mps_gradient_uses_minimum(int scheme) { return scheme == MPS_GRADIENT_MINIMUM; }
 
+/* Whether the gradient with id `scheme` sums the corrective matrix. */
+MPS_INLINE bool mps_gradient_is_corrected(int scheme) { return scheme == MPS_GRADIENT_CORRECTED; }
+
 /* The pressure the neighbours' pressures are taken against: -p_i
- * (symmetric), or p_i to be lowered to p_min,i by mps_lower_reference for
- * every fluid or wall neighbour within the gradient radius (minimum). */
+ * (symmetric), p_i (corrected), or p_i to be lowered to p_min,i by
+ * mps_lower_reference for every fluid or wall neighbour within the gradient
+ * radius (minimum). */
 MPS_INLINE mps_real mps_gradient_reference(int scheme, mps_real pi) {
-    return mps_gradient_uses_minimum(scheme) ? pi : -pi;
+    return scheme == MPS_GRADIENT_SYMMETRIC ? -pi : pi;
 }
 
 MPS_INLINE void mps_lower_reference(mps_real* reference, mps_real pj) {
@@ -46,8 +62,51 @@ MPS_INLINE void mps_gradient_add(mps_acc sum[3], int kernelType, mps_real re, mp
     sum[2] += f * dz;
 }
 
-/* The finish, one component: <grad p> = D/n0 sum, `scale` = mps_gradient_scale. */
-MPS_INLINE mps_real mps_pressure_gradient(mps_real scale, mps_acc sum) { return (mps_real)(scale * sum); }
+/* The corrective matrix's pair term, the same neighbours as mps_gradient_add:
+ * m += W r_ij (x) r_ij / r_ij^2, upper triangle xx xy xz yy yz zz. */
+MPS_INLINE void mps_correction_add(mps_acc m[6], int kernelType, mps_real re, mps_real r2, mps_real dx,
+                                   mps_real dy, mps_real dz) {
+    if (r2 <= 0) return;
+    const mps_real f = mps_weight(kernelType, sqrt(r2), re) / r2;
+    m[0] += f * dx * dx;
+    m[1] += f * dx * dy;
+    m[2] += f * dx * dz;
+    m[3] += f * dy * dy;
+    m[4] += f * dy * dz;
+    m[5] += f * dz * dz;
+}
+
+/* g = m^-1 sum of the D x D matrix m (2D: x and y); false, g untouched, where m is singular. */
+MPS_INLINE bool mps_solve_correction(int dimensions, const mps_acc m[6], const mps_acc sum[3], mps_real g[3]) {
+    const mps_acc trace = dimensions == 3 ? m[0] + m[3] + m[5] : m[0] + m[3];
+    if (!(trace > 0)) return false;
+    if (dimensions == 2) {
+        const mps_acc det = m[0] * m[3] - m[1] * m[1], scale = trace / 2;
+        if (det < (mps_acc)MPS_CORRECTION_SINGULAR * scale * scale) return false;
+        g[0] = (mps_real)((m[3] * sum[0] - m[1] * sum[1]) / det);
+        g[1] = (mps_real)((m[0] * sum[1] - m[1] * sum[0]) / det);
+        g[2] = 0;
+        return true;
+    }
+    /* The cofactors of the symmetric matrix (xx xy xz / xy yy yz / xz yz zz). */
+    const mps_acc c00 = m[3] * m[5] - m[4] * m[4], c01 = m[2] * m[4] - m[1] * m[5],
+                  c02 = m[1] * m[4] - m[2] * m[3], c11 = m[0] * m[5] - m[2] * m[2],
+                  c12 = m[1] * m[2] - m[0] * m[4], c22 = m[0] * m[3] - m[1] * m[1];
+    const mps_acc det = m[0] * c00 + m[1] * c01 + m[2] * c02, scale = trace / 3;
+    if (det < (mps_acc)MPS_CORRECTION_SINGULAR * scale * scale * scale) return false;
+    g[0] = (mps_real)((c00 * sum[0] + c01 * sum[1] + c02 * sum[2]) / det);
+    g[1] = (mps_real)((c01 * sum[0] + c11 * sum[1] + c12 * sum[2]) / det);
+    g[2] = (mps_real)((c02 * sum[0] + c12 * sum[1] + c22 * sum[2]) / det);
+    return true;
+}
+
+/* The finish: <grad p> = D/n0 sum (`scale` = mps_gradient_scale), or
+ * m^-1 sum where the scheme is corrected and m is not singular. */
+MPS_INLINE void mps_pressure_gradient(int scheme, int dimensions, mps_real scale, const mps_acc sum[3],
+                                      const mps_acc m[6], mps_real gradient[3]) {
+    if (mps_gradient_is_corrected(scheme) && mps_solve_correction(dimensions, m, sum, gradient)) return;
+    for (int a = 0; a < 3; ++a) gradient[a] = (mps_real)(scale * sum[a]);
+}
 
 /* The velocity change of the correction, one component: -dt/rho <grad p>. */
 MPS_INLINE mps_real mps_velocity_correction(mps_real dt, mps_real rho, mps_real gradient) {

@@ -8,9 +8,10 @@ namespace mps {
 
 namespace {
 
-// sum_j (p_j - p_ref) r_ij / r_ij^2 W(r_ij) over the fluid and wall neighbours within the gradient radius.
+// sum_j (p_j - p_ref) r_ij / r_ij^2 W(r_ij) over the fluid and wall neighbours within the gradient
+// radius, and the corrective matrix's sum over them where the scheme is corrected.
 void gradientSum(const MpsModel& m, const NeighbourList& neighbours, const Particles& s, std::size_t i,
-                 double sum[3]) {
+                 double sum[3], double correction[6]) {
     const int kernel = static_cast<int>(m.kernel), scheme = static_cast<int>(m.gradient);
     const double re = m.reGradient, re2 = re * re;
     double reference = mps_gradient_reference(scheme, s.p[i]);
@@ -21,12 +22,15 @@ void gradientSum(const MpsModel& m, const NeighbourList& neighbours, const Parti
             if (dx * dx + dy * dy + dz * dz < re2) mps_lower_reference(&reference, s.p[*j]);
         }
     sum[0] = sum[1] = sum[2] = 0;
+    for (int c = 0; c < 6; ++c) correction[c] = 0;
+    const bool corrected = mps_gradient_is_corrected(scheme);
     for (const std::uint32_t* j = neighbours.begin(i); j != neighbours.end(i); ++j) {
         if (!mps_has_pressure(s.type[*j])) continue;
         const double dx = s.x[*j] - s.x[i], dy = s.y[*j] - s.y[i], dz = s.z[*j] - s.z[i];
         const double r2 = dx * dx + dy * dy + dz * dz;
         if (r2 >= re2) continue;
         mps_gradient_add(sum, kernel, re, r2, dx, dy, dz, s.p[*j], reference);
+        if (corrected) mps_correction_add(correction, kernel, re, r2, dx, dy, dz);
     }
 }
 
@@ -34,10 +38,10 @@ void gradientSum(const MpsModel& m, const NeighbourList& neighbours, const Parti
 
 void pressureGradient(const StepConstants& k, const NeighbourList& neighbours, const Particles& s,
                       std::size_t i, double gradient[3]) {
-    double sum[3];
-    gradientSum(k.model, neighbours, s, i, sum);
+    double sum[3], correction[6];
+    gradientSum(k.model, neighbours, s, i, sum, correction);
     const double scale = mps_gradient_scale(k.dimensions, k.model.n0Gradient);
-    for (int a = 0; a < 3; ++a) gradient[a] = mps_pressure_gradient(scale, sum[a]);
+    mps_pressure_gradient(static_cast<int>(k.model.gradient), k.dimensions, scale, sum, correction, gradient);
 }
 
 void correctByPressure(const StepConstants& k, const NeighbourList& neighbours, double dt, Particles& s,

@@ -180,16 +180,18 @@ __kernel void correctByPressure(const int count, __global const REAL* x, __globa
                 if (dx * dx + dy * dy + dz * dz < re2) mps_lower_reference(&reference, p[j]);
             END_EACH_NEIGHBOUR
         }
-        mps_acc sum[3] = {0, 0, 0};
+        mps_acc sum[3] = {0, 0, 0}, correction[6] = {0, 0, 0, 0, 0, 0};
         FOR_EACH_NEIGHBOUR(xi, yi, zi, j)
             if (j == i || !mps_has_pressure(type[j])) continue;
             const REAL dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
             const REAL r2 = dx * dx + dy * dy + dz * dz;
             if (r2 >= re2) continue;
             mps_gradient_add(sum, KERNEL, reGradient, r2, dx, dy, dz, p[j], reference);
+            if (mps_gradient_is_corrected(PRESSURE_GRADIENT))
+                mps_correction_add(correction, KERNEL, reGradient, r2, dx, dy, dz);
         END_EACH_NEIGHBOUR
         REAL gradient[3];
-        for (int a = 0; a < 3; ++a) gradient[a] = mps_pressure_gradient(gradientScale, sum[a]);
+        mps_pressure_gradient(PRESSURE_GRADIENT, DIM, gradientScale, sum, correction, gradient);
         mps_change_velocity(&xi, &ui, dt, mps_velocity_correction(dt, rho, gradient[0]));
         mps_change_velocity(&yi, &vi, dt, mps_velocity_correction(dt, rho, gradient[1]));
         mps_change_velocity(&zi, &wi, dt, mps_velocity_correction(dt, rho, gradient[2]));

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "Lattice.hpp"
 #include "mps/CellList.hpp"
@@ -63,7 +64,7 @@ double laplacian(const Block& b, const std::vector<double>& phi, std::size_t i) 
 }  // namespace
 
 TEST(MpsOperators, GradientOfALinearFieldIsExactInTheInterior) {
-    for (const char* type : {"minimum", "symmetric"})
+    for (const char* type : {"minimum", "symmetric", "corrected"})
         for (int dims : {2, 3}) {
             SchemeSettings s;
             s.pressureGradient = type;
@@ -77,6 +78,60 @@ TEST(MpsOperators, GradientOfALinearFieldIsExactInTheInterior) {
             for (int c = 0; c < 3; ++c)
                 EXPECT_NEAR(g[c], a[c], 1e-8) << type << " " << dims << "D component " << c;
         }
+}
+
+// Khayyer & Gotoh's corrective matrix makes the gradient of a linear field
+// exact at every particle of a disordered set, the edges included, where the
+// uncorrected model is off by a large part of it.
+TEST(MpsOperators, CorrectedGradientOfALinearFieldIsExactOnADisorderedSet) {
+    for (int dims : {2, 3}) {
+        SchemeSettings corrected, uncorrected;
+        corrected.pressureGradient = "corrected";
+        Block b(dims, dims == 3 ? 9 : 15, 0.01, corrected);
+        std::mt19937 random(5);
+        std::uniform_real_distribution<double> shake(-0.3 * b.l0, 0.3 * b.l0);
+        for (std::size_t i = 0; i < b.p.size(); ++i) {
+            b.p.x[i] += shake(random);
+            b.p.y[i] += shake(random);
+            if (dims == 3) b.p.z[i] += shake(random);
+        }
+        b.search();
+        const double a[3] = {120, -40, dims == 3 ? 75.0 : 0.0};
+        for (std::size_t i = 0; i < b.p.size(); ++i)
+            b.p.p[i] = 3000 + a[0] * b.p.x[i] + a[1] * b.p.y[i] + a[2] * b.p.z[i];
+        const StepConstants plain = latticeConstants(dims, b.l0, uncorrected);
+        double worstCorrected = 0, worstPlain = 0;
+        for (std::size_t i = 0; i < b.p.size(); ++i) {
+            double g[3], h[3];
+            pressureGradient(b.k, b.list, b.p, i, g);
+            pressureGradient(plain, b.list, b.p, i, h);
+            for (int c = 0; c < 3; ++c) {
+                worstCorrected = std::max(worstCorrected, std::abs(g[c] - a[c]));
+                worstPlain = std::max(worstPlain, std::abs(h[c] - a[c]));
+            }
+        }
+        // Rounding only: the matrix solve of sums of ~30 terms of size p / l0 = 3e5.
+        EXPECT_LT(worstCorrected, 1e-7) << dims << "D";
+        EXPECT_GT(worstPlain, 20.0) << dims << "D";
+    }
+}
+
+TEST(MpsOperators, CorrectedGradientOfAParticleWithNeighboursOnALineIsTheUncorrectedOne) {
+    SchemeSettings corrected;
+    corrected.pressureGradient = "corrected";
+    Block b(2, 3, 0.01, corrected);
+    Particles line;
+    line.dimensions = 2;
+    for (int k = 0; k < 3; ++k) line.add(k * b.l0, 0, 0, ParticleType::Fluid, -1);
+    for (int k = 0; k < 3; ++k) line.p[k] = 50.0 * k;
+    b.p = line;
+    b.search();
+    double g[3];
+    pressureGradient(b.k, b.list, b.p, 1, g);
+    // C_i does not exist (no neighbour off the x axis): D/n0 sum_j (p_j - p_i) x_ij / x_ij^2 W.
+    const double w = kernelWeight(b.k.model.kernel, b.l0, b.k.model.reGradient);
+    EXPECT_NEAR(g[0], 2.0 / b.k.model.n0Gradient * 2 * 50.0 / b.l0 * w, 1e-9);
+    EXPECT_EQ(g[1], 0.0);
 }
 
 TEST(MpsOperators, GradientNearAnEdgeIsNotExact) {

@@ -7,7 +7,11 @@
 
 namespace mps {
 
-enum class PressureGradientType : int { Minimum = MPS_GRADIENT_MINIMUM, Symmetric = MPS_GRADIENT_SYMMETRIC };
+enum class PressureGradientType : int {
+    Minimum = MPS_GRADIENT_MINIMUM,
+    Symmetric = MPS_GRADIENT_SYMMETRIC,
+    Corrected = MPS_GRADIENT_CORRECTED,
+};
 
 inline const ChoiceTable<PressureGradientType>& pressureGradientChoices() {
     static const ChoiceTable<PressureGradientType> table{"pressureGradient",
@@ -24,6 +28,11 @@ inline const ChoiceTable<PressureGradientType>& pressureGradientChoices() {
                                                               MPS_FORMULA(MPS_GRADIENT_SYMMETRIC),
                                                               {},
                                                               "p_i + p_j"},
+                                                             {"corrected",
+                                                              PressureGradientType::Corrected,
+                                                              MPS_FORMULA(MPS_GRADIENT_CORRECTED),
+                                                              {},
+                                                              "Khayyer & Gotoh 2011, corrective matrix"},
                                                          }};
     return table;
 }
