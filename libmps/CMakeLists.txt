@@ -17,6 +17,7 @@ add_library(mps
   mps/MpsModel.cpp
   mps/ExplicitStep.cpp
   mps/Collision.cpp
+  mps/Shifting.cpp
   mps/SurfaceDetection.cpp
   mps/PressureSource.cpp
   mps/PressureEquation.cpp

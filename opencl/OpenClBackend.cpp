@@ -92,6 +92,7 @@ class OpenClBackend : public Backend {
     }
     void predict(double dt, const std::vector<MotionState>& motions) override;
     void collide(double dt) override;
+    void shift() override;
     void numberDensityAndSurface() override;
     void pressureSource(double dt) override {
         if (count_ > 0) equation_->source(constants(), *particles_, cells_->grid, dt);
@@ -179,6 +180,21 @@ void OpenClBackend<Real, Acc>::collide(double dt) {
                  real(mps_collision_mass_share(m.collisionCoefficient)), du_[0], du_[1], du_[2]);
     program_.run("applyVelocityChange", count_, n(), real(dt), du_[0], du_[1], du_[2], s.real[X], s.real[Y],
                  s.real[Z], s.real[U], s.real[V], s.real[W]);
+}
+
+template <class Real, class Acc>
+void OpenClBackend<Real, Acc>::shift() {
+    if (count_ == 0) return;
+    const StepConstants& k = constants();
+    const MpsModel& m = k.model;
+    DeviceParticles<Real>& s = *particles_;
+    s.sortByCell(*cells_);
+    program_.run("shiftParticles", count_, n(), s.real[X], s.real[Y], s.real[Z], s.real[U], s.real[V],
+                 s.real[W], s.integer[TYPE], cells_->grid, real(m.reNumberDensity), real(m.n0NumberDensity),
+                 real(mps_gradient_scale(k.dimensions, m.n0NumberDensity)), real(m.shiftingBeta),
+                 real(m.shiftingStrength), real(m.maxShift), s.next[X], s.next[Y], s.next[Z], s.next[U],
+                 s.next[V], s.next[W]);
+    s.takeNextMotion();
 }
 
 template <class Real, class Acc>

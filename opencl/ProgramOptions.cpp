@@ -26,10 +26,11 @@ std::string buildOptions(const StepConstants& k, const ProgramFeatures& f, bool 
     if (f.motion) o << " -DHAS_MOTION";
     if (m.viscous()) o << " -DHAS_VISCOSITY";
     if (m.collision) o << " -DHAS_COLLISION";
+    if (m.shifts()) o << " -DHAS_SHIFTING";
     o << ' ' << kernelChoices().buildOption(m.kernel) << ' '
       << surfaceDetectionChoices().buildOption(m.surface) << ' '
       << pressureSourceChoices().buildOption(m.source) << ' '
-      << pressureGradientChoices().buildOption(m.gradient);
+      << pressureGradientChoices().buildOption(m.gradient) << ' ' << shiftingChoices().buildOption(m.shifting);
     return o.str();
 }
 
@@ -38,7 +39,7 @@ std::vector<std::string> programFiles(bool accDouble) {
     if (accDouble) files.push_back("programs/fp64.cl");
     for (const char* f : {"Real.h", "ParticleTypes.h", "Weight.h", "Laplacian.h", "Kinematics.h",
                           "Viscosity.h", "Collision.h", "SurfaceDetection.h", "PressureSource.h",
-                          "PressureEquation.h", "PressureGradient.h", "StepCheck.h"})
+                          "PressureEquation.h", "PressureGradient.h", "Shifting.h", "StepCheck.h"})
         files.push_back(std::string("formulas/") + f);
     for (const char* f : {"SolverSlots.h", "grid.cl", "cells.cl", "scan.cl", "mps.cl", "ppe.cl", "linalg.cl",
                           "check.cl", "gather.cl"})

@@ -25,6 +25,7 @@ mps_test(unit_tests unit
   unit/LatticeReferenceTest.cpp
   unit/NeighbourSearchTest.cpp
   unit/MpsOperatorsTest.cpp
+  unit/ShiftingTest.cpp
   unit/PressureEquationTest.cpp
   unit/ConservationTest.cpp
   unit/ArgumentsTest.cpp

@@ -3,6 +3,7 @@
 #include "case/choices/KernelChoices.hpp"
 #include "case/choices/PressureGradientChoices.hpp"
 #include "case/choices/PressureSourceChoices.hpp"
+#include "case/choices/ShiftingChoices.hpp"
 #include "case/choices/SurfaceDetectionChoices.hpp"
 
 namespace mps {
@@ -36,7 +37,7 @@ std::string readFamily(const Dictionary& d, const ChoiceTable<Value>& table, Sch
 
 SchemeSettings readMpsSchemes(const Dictionary& d) {
     d.checkKeys({"kernel", "radii", "pressureSource", "surfaceDetection", "pressureGradient",
-                 "negativePressure", "collision"});
+                 "negativePressure", "collision", "shifting"});
     SchemeSettings s;
     s.kernel = d.getChoiceOr("kernel", kernelChoices().keywords(), s.kernel);
     if (d.found("radii")) {
@@ -49,6 +50,7 @@ SchemeSettings readMpsSchemes(const Dictionary& d) {
     if (d.found("pressureSource")) s.pressureSource = readFamily(d, pressureSourceChoices(), s);
     if (d.found("surfaceDetection")) s.surfaceDetection = readFamily(d, surfaceDetectionChoices(), s);
     if (d.found("pressureGradient")) s.pressureGradient = readFamily(d, pressureGradientChoices(), s);
+    if (d.found("shifting")) s.shifting = readFamily(d, shiftingChoices(), s);
     s.clampNegativePressure = d.getChoiceOr("negativePressure", {"clamp", "keep"}, "clamp") == "clamp";
     if (d.found("collision")) {
         const Dictionary& c = d.subDict("collision");

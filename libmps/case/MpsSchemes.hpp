@@ -22,6 +22,10 @@ struct SchemeSettings {
     double alpha = 0.9;
     std::string pressureGradient = "minimum";  // PressureGradientChoices.hpp
     bool clampNegativePressure = true;         // negativePressure clamp | keep
+    std::string shifting = "none";             // ShiftingChoices.hpp
+    double shiftingCoefficient = 0.01;         // A, per step
+    double maxShift = 0.1;                     // l0
+    double shiftingBeta = 0.97;                // n < beta n0: at the surface
     bool collision = true;
     double collisionDistance = 0.5;
     double collisionCoefficient = 0.2;

@@ -16,6 +16,7 @@ StepReport Backend::advance(double dt, const std::vector<MotionState>& motions) 
     phase("neighbour search", [&] { findNeighbours(); });
     phase("explicit step", [&] { predict(dt, motions); });
     if (m.collision) phase("collision", [&] { collide(dt); });
+    if (m.shifts()) phase("shifting", [&] { shift(); });
     phase("neighbour search", [&] { findNeighbours(); });
     phase("number density, surface", [&] { numberDensityAndSurface(); });
     phase("PPE assembly", [&] {

@@ -56,6 +56,8 @@ class Backend : public ParticleSampler {
     virtual void predict(double dt, const std::vector<MotionState>& motions) = 0;
     // Collisions between particles at r* (with a neighbour search of its own).
     virtual void collide(double dt) = 0;
+    // Particle shifting of the predicted fluid positions (and their velocities).
+    virtual void shift() = 0;
     // n* and the free surface.
     virtual void numberDensityAndSurface() = 0;
     // The source of the pressure equation, then its rows.

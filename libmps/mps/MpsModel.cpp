@@ -37,6 +37,10 @@ MpsModel makeMpsModel(const Case& c) {
     m.collision = s.collision;
     m.collisionDistance = s.collisionDistance * m.spacing;
     m.collisionCoefficient = s.collisionCoefficient;
+    m.shifting = shiftingChoices().of(s.shifting).value;
+    m.shiftingStrength = s.shiftingCoefficient * m.spacing * m.spacing;
+    m.maxShift = s.maxShift * m.spacing;
+    m.shiftingBeta = s.shiftingBeta;
     m.solver = c.pressureSolver;
     return m;
 }

@@ -11,6 +11,7 @@
 #include "case/choices/KernelChoices.hpp"
 #include "case/choices/PressureGradientChoices.hpp"
 #include "case/choices/PressureSourceChoices.hpp"
+#include "case/choices/ShiftingChoices.hpp"
 #include "case/choices/SurfaceDetectionChoices.hpp"
 
 namespace mps {
@@ -34,11 +35,17 @@ struct MpsModel {
     bool collision = true;
     double collisionDistance = 0;  // m
     double collisionCoefficient = 0.2;
+    ShiftingType shifting = ShiftingType::None;
+    double shiftingStrength = 0;  // A l0^2, m^2
+    double maxShift = 0;          // m
+    double shiftingBeta = 0.97;
     PressureSolverSettings solver;
 
     double largestRadius() const;
     // Whether the explicit step has a viscous term (on the device: HAS_VISCOSITY).
     bool viscous() const { return nu > 0; }
+    // Whether the step shifts the particles (on the device: HAS_SHIFTING).
+    bool shifts() const { return shifting != ShiftingType::None; }
 };
 
 // Reads the numbers from the case and computes the lattice references.

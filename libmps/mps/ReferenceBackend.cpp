@@ -9,6 +9,7 @@
 #include "mps/PressureEquation.hpp"
 #include "mps/PressureGradient.hpp"
 #include "mps/PressureSource.hpp"
+#include "mps/Shifting.hpp"
 #include "mps/StepCheck.hpp"
 #include "mps/SurfaceDetection.hpp"
 
@@ -69,6 +70,11 @@ void ReferenceBackend::predict(double dt, const std::vector<MotionState>& motion
 void ReferenceBackend::collide(double dt) {
     cells_.build(state_, constants().model.largestRadius());
     mps::collide(constants(), cells_, dt, state_, scratch_);
+}
+
+void ReferenceBackend::shift() {
+    cells_.build(state_, constants().model.largestRadius());
+    shiftParticles(constants(), cells_, state_, scratch_);
 }
 
 void ReferenceBackend::numberDensityAndSurface() {

@@ -34,6 +34,7 @@ class ReferenceBackend : public Backend {
     void findNeighbours() override;
     void predict(double dt, const std::vector<MotionState>& motions) override;
     void collide(double dt) override;
+    void shift() override;
     void numberDensityAndSurface() override;
     void pressureSource(double dt) override;
     void assemblePressureEquation() override;

@@ -168,6 +168,7 @@ void Run::logModel(const MpsModel& m) {
         log_ << s.collisionDistance << " l0, coefficient " << s.collisionCoefficient;
     else
         log_ << "off";
+    log_ << "; shifting " << shiftingChoices().describe(s, s.shifting);
     log_ << "\n     PPE " << p.solver;
     if (p.solver != "direct")
         log_ << " (" << p.preconditioner << "), tolerance " << p.tolerance << ", relTol " << p.relTol

@@ -1,7 +1,7 @@
 /* The MPS models on the sorted particle arrays, one work-item per particle:
  * each program walks the neighbours and calls the formulas of
  * libmps/formulas, as the cpu reference's loops do. Structure comes from
- * defines: the features HAS_VISCOSITY, HAS_MOTION, HAS_COLLISION, and per
+ * defines: the features HAS_VISCOSITY, HAS_MOTION, HAS_COLLISION, HAS_SHIFTING, and per
  * model family the id of its choice (KERNEL, SURFACE_DETECTION,
  * PRESSURE_SOURCE, PRESSURE_GRADIENT: a constant the compiler folds, so a
  * case runs only the code of its choices); numbers are arguments. */
@@ -100,6 +100,48 @@ __kernel void applyVelocityChange(const int count, const REAL dt, __global const
     u[i] = ui;
     v[i] = vi;
     w[i] = wi;
+}
+#endif
+
+#ifdef HAS_SHIFTING
+/* Particle shifting (formulas/Shifting.h): the shifted positions and moved
+ * velocities of the fluid to the *Next arrays, from the arrangement before
+ * any shift. */
+__kernel void shiftParticles(const int count, __global const REAL* x, __global const REAL* y,
+                             __global const REAL* z, __global const REAL* u, __global const REAL* v,
+                             __global const REAL* w, __global const int* type, GRID_PARAMS, const REAL re,
+                             const REAL n0, const REAL scale, /* mps_gradient_scale at re */
+                             const REAL beta, const REAL strength, const REAL largest, __global REAL* xNext,
+                             __global REAL* yNext, __global REAL* zNext, __global REAL* uNext,
+                             __global REAL* vNext, __global REAL* wNext) {
+    const int i = get_global_id(0);
+    if (i >= count) return;
+    REAL xi = x[i], yi = y[i], zi = z[i], ui = u[i], vi = v[i], wi = w[i];
+    if (type[i] == MPS_FLUID) {
+        const REAL re2 = re * re;
+        mps_shift_sum sum = {0, {0, 0, 0}, {0, 0, 0}, {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}};
+        FOR_EACH_NEIGHBOUR(xi, yi, zi, j)
+            if (j == i) continue;
+            const REAL dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
+            const REAL r2 = dx * dx + dy * dy + dz * dz;
+            if (r2 >= re2) continue;
+            mps_shift_add(&sum, KERNEL, re, r2, dx, dy, dz, u[j] - ui, v[j] - vi, w[j] - wi);
+        END_EACH_NEIGHBOUR
+        REAL dr[3], du[3];
+        mps_shift(&sum, n0, scale, beta, strength, largest, dr, du);
+        xi += dr[0];
+        yi += dr[1];
+        zi += dr[2];
+        ui += du[0];
+        vi += du[1];
+        wi += du[2];
+    }
+    xNext[i] = xi;
+    yNext[i] = yi;
+    zNext[i] = zi;
+    uNext[i] = ui;
+    vNext[i] = vi;
+    wNext[i] = wi;
 }
 #endif
 

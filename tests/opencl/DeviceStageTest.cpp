@@ -172,6 +172,28 @@ TEST(DeviceStage, CollisionMatchesTheReference) {
         }
 }
 
+TEST(DeviceStage, ShiftingMatchesTheReference) {
+    for (int dims : {2, 3})
+        for (const Precision& precision : precisions) {
+            SCOPED_TRACE(std::to_string(dims) + "D, " + precision.name);
+            const CaseSetup s = shakenTank(dims, "shifting { type fickian; coefficient 0.05; }\n");
+            const Particles input = shaken(s);
+            BothBackends both(s, input, precision.name);
+            both.run([&](Backend& b) { b.shift(); });
+            const auto [want, got] = both.states(input);
+            int shifted = 0;
+            for (std::size_t i = 0; i < input.size(); ++i)
+                shifted += std::hypot(want.x[i] - input.x[i], want.y[i] - input.y[i], want.z[i] - input.z[i]) >
+                           1e-3 * both.l0;
+            EXPECT_GT(shifted, 20);
+            EXPECT_GT(largestVelocityChange(input, want), 1e-3);
+            const Difference d = compare(want, got, both.l0);
+            print("shifting", d);
+            EXPECT_LT(d.position, precision.tolerance);
+            EXPECT_LT(d.velocity, precision.tolerance);
+        }
+}
+
 TEST(DeviceStage, NumberDensityAndSurfaceMatchTheReference) {
     for (const std::string& kernel : kernelChoices().keywords())
         for (const std::string& surface : surfaceDetectionChoices().keywords()) {
