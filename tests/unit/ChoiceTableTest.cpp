@@ -11,6 +11,7 @@
 #include "case/choices/KernelChoices.hpp"
 #include "case/choices/PressureGradientChoices.hpp"
 #include "case/choices/PressureSourceChoices.hpp"
+#include "case/choices/ShiftingChoices.hpp"
 #include "case/choices/SurfaceDetectionChoices.hpp"
 #include "mps/MpsModel.hpp"
 
@@ -57,6 +58,13 @@ TEST(ChoiceTables, TheReaderAndTheModelTakeEveryKeywordOfATable) {
         EXPECT_EQ(schemesFrom("pressureSource { type " + k + "; }\n").pressureSource, k);
     for (const std::string& k : pressureGradientChoices().keywords())
         EXPECT_EQ(schemesFrom("pressureGradient { type " + k + "; }\n").pressureGradient, k);
+    for (const std::string& k : shiftingChoices().keywords())
+        EXPECT_EQ(schemesFrom("shifting { type " + k + "; }\n").shifting, k);
+    const SchemeSettings s = schemesFrom("shifting { type fickian; coefficient 0.02; maxShift 0.05; }\n");
+    EXPECT_EQ(s.shiftingCoefficient, 0.02);
+    EXPECT_EQ(s.maxShift, 0.05);
+    EXPECT_THROW(schemesFrom("shifting { type fickian; coefficient 0.9; }\n"), InputError);
+    EXPECT_THROW(schemesFrom("shifting { type lind; }\n"), InputError);
 }
 
 TEST(ChoiceTables, TheFamilyParametersAreReadWithTheirBounds) {
@@ -92,6 +100,7 @@ TEST(ChoiceTables, EachChoiceSelectsItsOwnFormula) {
     expectDistinct(surfaceDetectionChoices());
     expectDistinct(pressureSourceChoices());
     expectDistinct(pressureGradientChoices());
+    expectDistinct(shiftingChoices());
     EXPECT_EQ(surfaceDetectionChoices().buildOption(SurfaceDetectionType::Asymmetry),
               "-DSURFACE_DETECTION=MPS_SURFACE_ASYMMETRY");
     EXPECT_EQ(kernelChoices().buildOption(KernelType::Original), "-DKERNEL=MPS_KERNEL_ORIGINAL");

@@ -5,7 +5,8 @@ and the targets they must meet, and the grids of settings it is run over.
 
 A grid is a list of (label, changes) pairs: the changes from the settings
 the grid is made around (keys: spacing, precision, solver, preconditioner,
-tolerance, collision, viscosity, surface, kernel, laplacian), and the label
+tolerance, collision, viscosity, surface, kernel, laplacian, gradient,
+shifting), and the label
 that names the point in the plots. "precision" is ignored on the cpu
 reference, which is always double. A case's "around" are the settings its
 tutorial had when its grid was first run, before the tutorial's defaults were
@@ -28,7 +29,16 @@ def one_at_a_time(spacings, tolerances, extra=()):
         ("original kernel", {"kernel": "original"}),
         ("laplacian 2.1", {"laplacian": 2.1}),
     ]
-    return grid + list(extra)
+    return grid + SCHEMES + list(extra)
+
+
+# The schemes of issue 11, each alone and together (also a grid of their own, so that they can be run without
+# running the rest again).
+SCHEMES = [
+    ("corrected gradient", {"gradient": "corrected"}),
+    ("shifting", {"shifting": "fickian"}),
+    ("corrected, shifting", {"gradient": "corrected", "shifting": "fickian"}),
+]
 
 
 def seed_schemes(**case):
@@ -36,6 +46,10 @@ def seed_schemes(**case):
     return {"preconditioner": "Jacobi", "collision": True, "surface": "asymmetry", "kernel": "improved",
             "laplacian": 3.1, "viscosity": True, **case}
 
+
+# The tutorial's default since issue 10 with the corrected gradient and shifting.
+HYDROSTATIC_DEFAULT_CORRECTED = ("laplacian 2.1, tolerance 1e-4, corrected, shifting",
+                                 {"laplacian": 2.1, "tolerance": 1e-4, "gradient": "corrected", "shifting": "fickian"})
 
 CASES = {
     # Still water 0.2 m deep (validation: HydrostaticTank2D.ProbesGiveTheHydrostaticPressure).
@@ -52,7 +66,9 @@ CASES = {
             "full": one_at_a_time([0.01, 0.0025], [1e-3, 1e-4, 1e-5, 1e-6], extra=[
                 # The two that paid for themselves alone, together.
                 ("laplacian 2.1, tolerance 1e-4", {"laplacian": 2.1, "tolerance": 1e-4}),
+                HYDROSTATIC_DEFAULT_CORRECTED,
             ]),
+            "schemes": SCHEMES + [HYDROSTATIC_DEFAULT_CORRECTED],
             # The driver's own test: two cheap points, a few hundred steps.
             "smoke": [("spacing 0.01", {"spacing": 0.01}),
                       ("spacing 0.01, tolerance 1e-4", {"spacing": 0.01, "tolerance": 1e-4})],
@@ -73,6 +89,7 @@ CASES = {
         "targets": {"frontRMS": 0.45, "frontRMSDelayed": 0.1, "heightRMS": 0.08},
         "grids": {
             "full": one_at_a_time([0.146 / 30, 0.146 / 60], [1e-3, 1e-4, 1e-5, 1e-6]),
+            "schemes": SCHEMES,
         },
     },
     # SPHERIC Test 2 (Kleefsman et al. 2005): P1 on the box, H2 and H4, to 0.65 s (0.2 s past the impact).
@@ -97,6 +114,7 @@ CASES = {
                 ("double", {"precision": "double"}),
                 ("tolerance 1e-8", {"tolerance": 1e-8}),
                 ("spacing 0.01", {"spacing": 0.01}),
+                ("corrected, shifting", {"gradient": "corrected", "shifting": "fickian"}),
             ],
         },
     },
