@@ -47,5 +47,34 @@ TEST_P(HydrostaticTank2D, ProbesGiveTheHydrostaticPressure) {
     EXPECT_LT(h.largestSpeed, 0.2);
 }
 
+// Issue 11's schemes on the same tank: Khayyer & Gotoh's corrected gradient
+// with particle shifting. The corrected gradient has no p_min term pushing
+// particles apart, so the probes follow rho g (h_s - y), h_s the height of
+// the surface particles' centres (0.1975 m, l0/2 below the water's top,
+// where p = 0 is set), and the noise is a fifth of the tutorial's (0.003,
+// 0.016). It is not the tutorial's default: past about 0.6 s spurious
+// motion grows where the surface meets the walls, and the run diverges at
+// 1.2 s on the cpu reference (tests/benchmarks/RESULTS.md).
+TEST_P(HydrostaticTank2D, TheCorrectedGradientWithShiftingIsQuieter) {
+    const TutorialRun run = runTutorial("hydrostaticTank2D", GetParam(), "",
+                                        "pressureGradient { type corrected; }\nshifting { type fickian; }\n");
+    ASSERT_EQ(run.status, 0) << run.log.substr(run.log.size() > 3000 ? run.log.size() - 3000 : 0);
+    const metrics::Hydrostatic h =
+        metrics::compareWithHydrostatic(run, "bottomPressure", metrics::hydrostaticSettling);
+    EXPECT_EQ(h.outside, 0u);
+    ASSERT_EQ(h.probes.size(), 3u);
+    const double surfaceHeight = 0.2 - 0.0025;  // the top particles' centres
+    for (std::size_t k = 0; k < h.probes.size(); ++k) {
+        const metrics::ProbeStatistics& p = h.probes[k];
+        const double atSurfaceParticles = p.expected * (surfaceHeight - p.height) / (0.2 - p.height);
+        std::printf("  corrected, shifting: probe at y = %.4f m: mean %.1f Pa (%+.2f %% of rho g (h_s - y)), "
+                    "noise %.4f\n",
+                    p.height, p.mean, 100 * (p.mean / atSurfaceParticles - 1), p.noise);
+        EXPECT_NEAR(p.mean, atSurfaceParticles, 0.005 * atSurfaceParticles) << "probe " << k;
+        EXPECT_LT(p.noise, 0.008) << "probe " << k;
+    }
+    EXPECT_LT(h.largestSpeed, 0.2);
+}
+
 INSTANTIATE_TEST_SUITE_P(OnEveryBackend, HydrostaticTank2D, testing::ValuesIn(validationBackends()),
                          [](const testing::TestParamInfo<std::string>& info) { return info.param; });

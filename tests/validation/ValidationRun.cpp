@@ -26,14 +26,16 @@ std::vector<std::string> validationBackends() {
 }
 
 TutorialRun runTutorial(const std::string& name, const std::string& backend,
-                        const std::string& controlDictExtra) {
-    const fs::path dir = freshDir("validation-" + name + "-" + backend) / name;
+                        const std::string& controlDictExtra, const std::string& schemesExtra) {
+    const fs::path dir =
+        freshDir("validation-" + name + "-" + backend + (schemesExtra.empty() ? "" : "-schemes")) / name;
     fs::create_directories(dir);
     const fs::path source = fs::path(MPS_TUTORIALS_DIR) / name;
     for (const char* sub : {"system", "constant"})
         fs::copy(source / sub, dir / sub, fs::copy_options::recursive);
     if (!controlDictExtra.empty())
         std::ofstream(dir / "system/controlDict", std::ios::app) << controlDictExtra;
+    if (!schemesExtra.empty()) std::ofstream(dir / "system/mpsSchemes", std::ios::app) << schemesExtra;
     return runCase(dir, backend);
 }
 
