@@ -116,7 +116,8 @@ mps_test(validation_tests validation
   validation/ValidationRun.cpp
   validation/DamBreakValidationTest.cpp
   validation/HydrostaticValidationTest.cpp
-  validation/LongRunMetricsTest.cpp)
+  validation/LongRunMetricsTest.cpp
+  validation/MovingProbeValidationTest.cpp)
 target_link_libraries(validation_tests PRIVATE mps_metrics)
 if(MPS_WITH_OPENCL)
   target_link_libraries(validation_tests PRIVATE mps_opencl)

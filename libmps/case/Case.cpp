@@ -13,10 +13,17 @@ Dictionary readRequired(const std::filesystem::path& dir, const std::string& rel
 
 }  // namespace
 
-int Case::motionIndex(const RegionSettings& region) const {
+int Case::motionIndex(const std::string& name) const {
     for (std::size_t i = 0; i < motions.size(); ++i)
-        if (motions[i].name == region.motion) return static_cast<int>(i);
+        if (motions[i].name == name) return static_cast<int>(i);
     return -1;
+}
+
+Vector3 Case::travelled(const std::string& motion, double t) const {
+    const int m = motionIndex(motion);
+    if (m < 0) return {0, 0, 0};
+    const Vector3 d = motions[m].displacement(t), d0 = motions[m].displacement(0);
+    return {d[0] - d0[0], d[1] - d0[1], d[2] - d0[2]};
 }
 
 Case readCase(const std::filesystem::path& dir) {
@@ -39,13 +46,16 @@ Case readCase(const std::filesystem::path& dir) {
 
     std::vector<std::string> motionNames;
     for (const auto& m : c.motions) motionNames.push_back(m.name);
+    const std::string valid = motionNames.empty() ? std::string("(none: constant/dynamicMotionDict defines none)")
+                                                  : joinWords(motionNames);
     for (const auto& region : c.particles.regions)
-        if (!region.motion.empty() && c.motionIndex(region) < 0)
-            throw InputError(
-                region.motionWhere,
-                "unknown motion '" + region.motion + "' in region '" + region.name + "'; valid: " +
-                    (motionNames.empty() ? std::string("(none: constant/dynamicMotionDict defines none)")
-                                         : joinWords(motionNames)));
+        if (!region.motion.empty() && c.motionIndex(region.motion) < 0)
+            throw InputError(region.motionWhere, "unknown motion '" + region.motion + "' in region '" +
+                                                     region.name + "'; valid: " + valid);
+    for (const auto& f : c.control.functions)
+        if (!f.motion.empty() && c.motionIndex(f.motion) < 0)
+            throw InputError(f.motionWhere, "unknown motion '" + f.motion + "' in function object '" + f.name +
+                                                "'; valid: " + valid);
     return c;
 }
 

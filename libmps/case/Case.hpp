@@ -25,7 +25,10 @@ struct Case {
     std::vector<MotionSettings> motions;
 
     // Index into `motions` of the region's motion, -1 if fixed.
-    int motionIndex(const RegionSettings& region) const;
+    int motionIndex(const RegionSettings& region) const { return motionIndex(region.motion); }
+    int motionIndex(const std::string& name) const;  // -1 for none (an empty name)
+    // How far what rides the named motion has moved at time t, d(t) - d(0); zero for none.
+    Vector3 travelled(const std::string& motion, double t) const;
 };
 
 // Reads and checks every dictionary of the case; throws InputError naming the

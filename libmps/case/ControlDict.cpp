@@ -51,7 +51,7 @@ FunctionObjectSettings readFunction(const Entry& entry) {
     f.where = entry.where;
     f.type = d.getChoice("type", {"probes", "elevation"});
     if (f.type == "probes") {
-        d.checkKeys({"type", "fields", "probeLocations", "radius", "window"});
+        d.checkKeys({"type", "fields", "probeLocations", "radius", "window", "motion"});
         f.fields = d.getWordList("fields");
         for (const auto& field : f.fields)
             if (field != "p")
@@ -62,8 +62,12 @@ FunctionObjectSettings readFunction(const Entry& entry) {
             if (f.window < 0) throw InputError(d.lookup("window").where, "window must be >= 0 (seconds)");
         }
     } else {
-        d.checkKeys({"type", "locations", "radius"});
+        d.checkKeys({"type", "locations", "radius", "motion"});
         f.locations = readLocations(d, "locations", 1);
+    }
+    if (d.found("motion")) {  // checked against dynamicMotionDict in readCase
+        f.motion = d.getWord("motion");
+        f.motionWhere = d.lookup("motion").where;
     }
     if (d.found("radius")) {
         f.radius = d.getScalar("radius");

@@ -46,11 +46,12 @@ RegionSettings readRegion(const Entry& entry, int dimensions) {
     } else {
         r.container = d.getChoice("shape", {"container", "box"}) == "container";
         if (r.container)
-            d.checkKeys({"type", "shape", "min", "max", "wallLayers", "dummyLayers", "motion"});
+            d.checkKeys({"type", "shape", "min", "max", "wallLayers", "dummyLayers", "lid", "motion"});
         else
             d.checkKeys({"type", "shape", "min", "max", "wallLayers", "motion"});
         r.wallLayers = readLayers(d, "wallLayers", r.wallLayers);
         r.dummyLayers = r.container ? readLayers(d, "dummyLayers", r.dummyLayers) : 0;
+        r.lid = r.container && d.getBoolOr("lid", false);
         if (d.found("motion")) {
             r.motion = d.getWord("motion");
             r.motionWhere = d.lookup("motion").where;
@@ -89,17 +90,18 @@ void checkRegions(const Dictionary& d, const ParticleSettings& p) {
         for (const RegionSettings& w : p.regions) {
             if (w.fluid || !w.container) continue;
             anyContainer = true;
-            // Fluid that reaches into the walls is trimmed where they are; above the open top it is out.
+            // Fluid that reaches into the walls (or the lid) is trimmed where they are; above an open top
+            // it is out.
             const double into = (w.wallLayers + w.dummyLayers + 1e-9) * p.spacing;
             bool inside = true;
             for (int k = 0; k < p.dimensions; ++k)
                 inside = inside && r.min[k] >= w.min[k] - into &&
-                         r.max[k] <= w.max[k] + (k == p.dimensions - 1 ? 1e-9 * p.spacing : into);
+                         r.max[k] <= w.max[k] + (k == p.dimensions - 1 && !w.lid ? 1e-9 * p.spacing : into);
             inContainer = inContainer || inside;
         }
         if (anyContainer && !inContainer) {
             o << "fluid region '" << r.name << "' is not inside a container: its box must lie within a "
-              << "container's min and max (or reach into its walls, not above its top)";
+              << "container's min and max (or reach into its walls, not above an open top)";
             throw InputError(r.where, o.str());
         }
     }

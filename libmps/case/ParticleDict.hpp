@@ -22,6 +22,7 @@ struct RegionSettings {
     Vector3 min{}, max{};
     int wallLayers = 2;
     int dummyLayers = 2;  // container only; a wall box is dummy inside its wall layers
+    bool lid = false;     // container only: closed on top by the same layers
     std::string motion;   // empty: fixed
     SourceLocation where;
     SourceLocation motionWhere;

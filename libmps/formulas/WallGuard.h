@@ -14,7 +14,9 @@
  *  - MPS_SOLID_CONTAINER: the floor and side walls around the inner volume
  *    [lo, hi], `thickness` (wall and dummy layers) thick, up to hi's height:
  *    the volume of [lo - thickness, hi + thickness] below hi[up] that is not
- *    in the inner volume (open above). */
+ *    in the inner volume (open above);
+ *  - MPS_SOLID_CLOSED_CONTAINER: the same with a lid, `thickness` thick above
+ *    hi: the volume of [lo - thickness, hi + thickness] not in [lo, hi]. */
 #ifndef MPS_FORMULAS_WALL_GUARD_H
 #define MPS_FORMULAS_WALL_GUARD_H
 
@@ -24,22 +26,23 @@
 
 #define MPS_SOLID_BOX 0
 #define MPS_SOLID_CONTAINER 1
+#define MPS_SOLID_CLOSED_CONTAINER 2
 
-/* Whether r is inside a container's inner volume (open above), and inside its solid. */
-MPS_INLINE bool mps_in_container_volume(int dimensions, const mps_real lo[3], const mps_real hi[3],
-                                        const mps_real r[3]) {
-    const int up = dimensions - 1;
+/* Whether r is inside a container's inner volume, and inside its solid. The
+ * open axis has no upper bound (the up axis of an open container; -1 for a
+ * closed one). */
+MPS_INLINE bool mps_in_container_volume(int dimensions, int openAxis, const mps_real lo[3],
+                                        const mps_real hi[3], const mps_real r[3]) {
     for (int k = 0; k < dimensions; ++k)
-        if (r[k] < lo[k] || (k != up && r[k] > hi[k])) return false;
+        if (r[k] < lo[k] || (k != openAxis && r[k] > hi[k])) return false;
     return true;
 }
 
-MPS_INLINE bool mps_in_container_solid(int dimensions, mps_real thickness, const mps_real lo[3],
+MPS_INLINE bool mps_in_container_solid(int dimensions, int openAxis, mps_real thickness, const mps_real lo[3],
                                        const mps_real hi[3], const mps_real r[3]) {
-    const int up = dimensions - 1;
     for (int k = 0; k < dimensions; ++k)
-        if (!(r[k] > lo[k] - thickness && r[k] < (k == up ? hi[up] : hi[k] + thickness))) return false;
-    return !mps_in_container_volume(dimensions, lo, hi, r);
+        if (!(r[k] > lo[k] - thickness && r[k] < (k == openAxis ? hi[k] : hi[k] + thickness))) return false;
+    return !mps_in_container_volume(dimensions, openAxis, lo, hi, r);
 }
 
 MPS_INLINE bool mps_in_box(int dimensions, const mps_real lo[3], const mps_real hi[3], const mps_real r[3]) {
@@ -57,7 +60,7 @@ MPS_INLINE bool mps_in_box(int dimensions, const mps_real lo[3], const mps_real 
 MPS_INLINE bool mps_keep_out_of_solid(int dimensions, int kind, mps_real thickness, const mps_real lo[3],
                                       const mps_real hi[3], const mps_real wall[3], const mps_real from[3],
                                       mps_real r[3], mps_real u[3]) {
-    const int up = dimensions - 1;
+    const int openAxis = kind == MPS_SOLID_CONTAINER ? dimensions - 1 : -1;
     mps_real best = INFINITY; /* the shortest way out found so far */
     mps_real to[3] = {r[0], r[1], r[2]};
     if (kind == MPS_SOLID_BOX) {
@@ -77,23 +80,23 @@ MPS_INLINE bool mps_keep_out_of_solid(int dimensions, int kind, mps_real thickne
             }
         }
     } else {
-        if (!mps_in_container_solid(dimensions, thickness, lo, hi, r)) return false;
-        const bool fromVolume = mps_in_container_volume(dimensions, lo, hi, from);
-        const bool fromSolid = mps_in_container_solid(dimensions, thickness, lo, hi, from);
+        if (!mps_in_container_solid(dimensions, openAxis, thickness, lo, hi, r)) return false;
+        const bool fromVolume = mps_in_container_volume(dimensions, openAxis, lo, hi, from);
+        const bool fromSolid = mps_in_container_solid(dimensions, openAxis, thickness, lo, hi, from);
         if (fromVolume || fromSolid) {
             /* Back into the inner volume: its nearest point (a corner needs two axes). */
             mps_real d2 = 0;
             for (int k = 0; k < dimensions; ++k) {
                 mps_real q = r[k] < lo[k] ? lo[k] : r[k];
-                if (k != up && q > hi[k]) q = hi[k];
+                if (k != openAxis && q > hi[k]) q = hi[k];
                 to[k] = q;
                 d2 += (q - r[k]) * (q - r[k]);
             }
             best = sqrt(d2);
         }
-        if (!fromVolume) /* from outside the tank or over its walls: out by an outer face or the walls' top */
+        if (!fromVolume) /* from outside the tank or over its walls: out by an outer face or an open top's rim */
             for (int k = 0; k < dimensions; ++k) {
-                const mps_real face[2] = {lo[k] - thickness, k == up ? hi[up] : hi[k] + thickness};
+                const mps_real face[2] = {lo[k] - thickness, k == openAxis ? hi[k] : hi[k] + thickness};
                 const mps_real out[2] = {r[k] - face[0], face[1] - r[k]};
                 for (int side = 0; side < 2; ++side)
                     if (out[side] < best) {

@@ -37,14 +37,14 @@ void addContainer(const Case& c, const RegionSettings& r, Particles& out) {
     const double s = c.particles.spacing;
     const int dims = c.particles.dimensions;
     const int layers = r.wallLayers + r.dummyLayers;
-    const int up = dims - 1;  // the open side is +y in 2D, +z in 3D
+    const int up = dims - 1;  // the open side, unless a lid closes it: +y in 2D, +z in 3D
     int inner[3] = {1, 1, 1};
     for (int k = 0; k < dims; ++k)
         inner[k] = std::max(1, static_cast<int>(std::ceil((r.max[k] - r.min[k]) / s - 1e-6)));
     int lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};  // lattice index ranges [lo, hi)
     for (int k = 0; k < dims; ++k) {
         lo[k] = -layers;
-        hi[k] = k == up ? inner[k] : inner[k] + layers;
+        hi[k] = k == up && !r.lid ? inner[k] : inner[k] + layers;
     }
     const int motion = c.motionIndex(r);
     for (int kz = lo[2]; kz < std::max(hi[2], 1); ++kz)
@@ -106,8 +106,10 @@ bool insideWall(const Case& c, const RegionSettings& r, const double pos[3]) {
         innerHi[k] = hi[k];
     }
     const int up = dims - 1;
-    outerHi[up] = hi[up];
-    innerHi[up] = 1e300;  // open top
+    if (!r.lid) {
+        outerHi[up] = hi[up];
+        innerHi[up] = 1e300;  // open top
+    }
     bool inInner = true;
     for (int k = 0; k < dims; ++k)
         if (pos[k] < lo[k] - eps || pos[k] > innerHi[k] + eps) inInner = false;

@@ -21,6 +21,15 @@ double radiusOf(const Case& c, const FunctionObjectSettings& f) {
     return f.radius > 0 ? f.radius : defaultRadiusInSpacings * c.particles.spacing;
 }
 
+// The locations at time t: given at t = 0, moved with the function object's motion (if any).
+std::vector<Vector3> locationsAt(const Case& c, const FunctionObjectSettings& f, double t) {
+    const Vector3 d = c.travelled(f.motion, t);
+    std::vector<Vector3> at = f.locations;
+    for (Vector3& l : at)
+        for (int k = 0; k < 3; ++k) l[k] += d[k];
+    return at;
+}
+
 // A file in the probes format: '# Probe i (x y z)' lines, a '# Time' header,
 // then one row per time.
 class ProbesFormatFile : public FunctionObject {
@@ -62,7 +71,7 @@ class Probes : public ProbesFormatFile {
     Probes(const Case& c, const FunctionObjectSettings& f, double t0)
         : ProbesFormatFile(c, f, t0, "p"), mean_(f.window, t0) {}
     void execute(double time, ParticleSampler& particles) override {
-        const std::vector<double> values = probePressures(case_, settings_, particles);
+        const std::vector<double> values = probePressures(case_, settings_, particles, time);
         writeRow(time, settings_.window > 0 ? mean_.add(time, values) : values);
     }
 
@@ -75,19 +84,20 @@ class Elevation : public ProbesFormatFile {
     Elevation(const Case& c, const FunctionObjectSettings& f, double t0)
         : ProbesFormatFile(c, f, t0, "elevation") {}
     void execute(double time, ParticleSampler& particles) override {
-        writeRow(time, surfaceElevations(case_, settings_, particles));
+        writeRow(time, surfaceElevations(case_, settings_, particles, time));
     }
 };
 
 }  // namespace
 
-std::vector<double> probePressures(const Case& c, const FunctionObjectSettings& f,
-                                   ParticleSampler& particles) {
+std::vector<double> probePressures(const Case& c, const FunctionObjectSettings& f, ParticleSampler& particles,
+                                   double t) {
     const double re = radiusOf(c, f);
-    const auto near = particles.gather({f.locations, re, false});
+    const std::vector<Vector3> at = locationsAt(c, f, t);
+    const auto near = particles.gather({at, re, false});
     std::vector<double> values;
     for (std::size_t q = 0; q < near.size(); ++q) {
-        const Vector3& l = f.locations[q];
+        const Vector3& l = at[q];
         double weighted = 0, weights = 0;
         for (const ParticleSample& s : near[q]) {
             if (!mps_has_pressure(s.type)) continue;  // dummies carry no pressure
@@ -105,11 +115,12 @@ std::vector<double> probePressures(const Case& c, const FunctionObjectSettings& 
 }
 
 std::vector<double> surfaceElevations(const Case& c, const FunctionObjectSettings& f,
-                                      ParticleSampler& particles) {
+                                      ParticleSampler& particles, double t) {
     const double l0 = c.particles.spacing;
     const bool is3D = c.particles.dimensions == 3;
+    const double level = c.travelled(f.motion, t)[is3D ? 2 : 1];  // the origin's level, riding the motion
     std::vector<double> values;
-    for (const auto& column : particles.gather({f.locations, radiusOf(c, f), true})) {
+    for (const auto& column : particles.gather({locationsAt(c, f, t), radiusOf(c, f), true})) {
         std::vector<double> fluid, solid;  // heights of the particles in the column
         for (const ParticleSample& s : column)
             (s.type == static_cast<int>(ParticleType::Fluid) ? fluid : solid).push_back(is3D ? s.z : s.y);
@@ -120,11 +131,11 @@ std::vector<double> surfaceElevations(const Case& c, const FunctionObjectSetting
             double floor = -std::numeric_limits<double>::infinity();
             for (double h : solid)
                 if (h < fluid.front()) floor = std::max(floor, h + 0.5 * l0);
-            if (!std::isfinite(floor)) floor = 0;
+            if (!std::isfinite(floor)) floor = level;
             if (fluid.front() - floor <= 2 * l0) {
                 std::size_t top = 0;
                 while (top + 1 < fluid.size() && fluid[top + 1] - fluid[top] <= 2 * l0) ++top;
-                elevation = fluid[top] + 0.5 * l0;
+                elevation = fluid[top] + 0.5 * l0 - level;
             }
         }
         values.push_back(elevation);

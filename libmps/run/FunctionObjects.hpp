@@ -20,12 +20,13 @@ class FunctionObject {
     virtual void execute(double time, ParticleSampler& particles) = 0;
 };
 
-// The sampled values, exposed for tests: one per location, nan (probes) or 0
-// (elevation) where dry.
-std::vector<double> probePressures(const Case& c, const FunctionObjectSettings& f,
-                                   ParticleSampler& particles);
+// The sampled values at time t, exposed for tests: one per location, nan
+// (probes) or 0 (elevation) where dry. With `motion`, the locations (and the
+// level elevations are measured from) ride it: moved by d(t) - d(0).
+std::vector<double> probePressures(const Case& c, const FunctionObjectSettings& f, ParticleSampler& particles,
+                                   double t = 0);
 std::vector<double> surfaceElevations(const Case& c, const FunctionObjectSettings& f,
-                                      ParticleSampler& particles);
+                                      ParticleSampler& particles, double t = 0);
 
 // Opens postProcessing/<name>/<startTime>/<field> for each function object of the case.
 std::vector<std::unique_ptr<FunctionObject>> makeFunctionObjects(const Case& c, double startTime);

@@ -373,10 +373,7 @@ int Run::loop() {
 
 std::vector<MotionState> motionStates(const Case& c, double t) {
     std::vector<MotionState> states;
-    for (const auto& m : c.motions) {
-        Vector3 d = m.displacement(t), d0 = m.displacement(0);
-        states.push_back({{d[0] - d0[0], d[1] - d0[1], d[2] - d0[2]}, m.velocity(t)});
-    }
+    for (const auto& m : c.motions) states.push_back({c.travelled(m.name, t), m.velocity(t)});
     return states;
 }
 
@@ -390,7 +387,7 @@ StepConstants makeStepConstants(const Case& c, const Particles& generated) {
         for (const RegionSettings& r : c.particles.regions) {
             if (r.fluid) continue;
             WallSolid solid;
-            solid.kind = r.container ? MPS_SOLID_CONTAINER : MPS_SOLID_BOX;
+            solid.kind = !r.container ? MPS_SOLID_BOX : r.lid ? MPS_SOLID_CLOSED_CONTAINER : MPS_SOLID_CONTAINER;
             solid.thickness = (r.wallLayers + r.dummyLayers) * c.particles.spacing;
             solid.lo = r.min;
             solid.hi = r.max;

@@ -138,3 +138,54 @@ TEST(Probes, ANegativeWindowIsAnError) {
         EXPECT_NE(std::string(e.what()).find("controlDict"), std::string::npos) << e.what();
     }
 }
+
+namespace {
+
+// The small case with its tank riding `slide`: d(t) = (0.2 0.01 0) sin(2 t).
+Case slidingCase(const std::string& name, const std::string& functions) {
+    auto files = test::smallCase2D();
+    files["system/controlDict"] += "functions {\n" + functions + "}\n";
+    files["constant/dynamicMotionDict"] = "slide { type oscillatingLinear; amplitude (0.2 0.01 0); omega 2; }\n";
+    return readCase(test::writeCase(name, files));
+}
+
+}  // namespace
+
+TEST(Probes, ALocationWithAMotionRidesItAndAFixedOneStays) {
+    Hydrostatic h("probe-motion", "");
+    const Case c = slidingCase("probe-motion",
+                               "riding { type probes; fields (p); probeLocations ((0.045 0.025 0)); motion slide; }\n"
+                               "fixed { type probes; fields (p); probeLocations ((0.045 0.025 0)); }\n");
+    const double t = 1.5707963267948966 / 2;  // the slide's largest displacement, (0.2 0.01)
+    for (std::size_t i = 0; i < h.p.size(); ++i) h.p.x[i] += 0.2, h.p.y[i] += 0.01;
+    EXPECT_NEAR(probePressures(c, c.control.functions[0], h.sampler, t)[0], 1000 * 9.81 * (0.05 - 0.025), 1e-6);
+    EXPECT_TRUE(std::isnan(probePressures(c, c.control.functions[1], h.sampler, t)[0]));  // the tank has gone
+    // At t = 0 both stand where they were given.
+    for (std::size_t i = 0; i < h.p.size(); ++i) h.p.x[i] -= 0.2, h.p.y[i] -= 0.01;
+    EXPECT_NEAR(probePressures(c, c.control.functions[1], h.sampler, 0)[0], 1000 * 9.81 * (0.05 - 0.025), 1e-6);
+}
+
+TEST(Elevation, ALocationWithAMotionMeasuresFromTheLevelThatRidesIt) {
+    Hydrostatic h("elevation-motion", "");
+    const Case c = slidingCase("elevation-motion", "lvl { type elevation; locations ((0.045 0)); motion slide; }\n");
+    const double t = 1.5707963267948966 / 2;
+    for (std::size_t i = 0; i < h.p.size(); ++i) h.p.x[i] += 0.2, h.p.y[i] += 0.01;
+    // The tank rose 0.01 m with its water: the depth in it is still 0.05 m.
+    EXPECT_NEAR(surfaceElevations(c, c.control.functions[0], h.sampler, t)[0], 0.05, 1e-12);
+}
+
+TEST(FunctionObjects, AnUnknownMotionIsAnErrorNamingTheObjectAndTheValidOnes) {
+    auto files = test::smallCase2D();
+    files["constant/dynamicMotionDict"] = "slide { type oscillatingLinear; amplitude (0.2 0 0); omega 2; }\n";
+    files["system/controlDict"] +=
+        "functions {\nwallP { type probes; fields (p); probeLocations ((0.045 0.025 0)); motion shake; }\n}\n";
+    try {
+        readCase(test::writeCase("probe-motion-unknown", files));
+        FAIL() << "an unknown motion was accepted";
+    } catch (const std::exception& e) {
+        EXPECT_NE(std::string(e.what()).find("system/controlDict:10: unknown motion 'shake' in function object "
+                                             "'wallP'; valid: slide"),
+                  std::string::npos)
+            << e.what();
+    }
+}

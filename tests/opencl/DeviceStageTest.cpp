@@ -201,7 +201,7 @@ TEST(DeviceStage, KeepingTheFluidOutOfTheWallsMatchesTheReference) {
                 for (std::size_t i = 0; i < p.size(); ++i) {
                     const double r[3] = {p.x[i], p.y[i], p.z[i]};
                     count += p.type[i] == MPS_FLUID &&
-                             mps_in_container_solid(dims, s.k.solids[0].thickness - 2 * e, lo, hi, r);
+                             mps_in_container_solid(dims, dims - 1, s.k.solids[0].thickness - 2 * e, lo, hi, r);
                 }
                 return count;
             };

@@ -267,11 +267,11 @@ TEST(CaseErrors, NumbersAndRegionsThatMakeNoRunAreRefused) {
     EXPECT_EQ(caseError(particles("0.01", tank + " water { type fluid; shape box; min (0.2 0); max (0.3 0.05); }\n"),
                         "case-fluid-outside"),
               "system/particleDict:5: fluid region 'water' is not inside a container: its box must lie within a "
-              "container's min and max (or reach into its walls, not above its top)");
+              "container's min and max (or reach into its walls, not above an open top)");
     EXPECT_EQ(caseError(particles("0.01", tank + " water { type fluid; shape box; min (0 0); max (0.1 0.2); }\n"),
                         "case-fluid-above"),
               "system/particleDict:5: fluid region 'water' is not inside a container: its box must lie within a "
-              "container's min and max (or reach into its walls, not above its top)");
+              "container's min and max (or reach into its walls, not above an open top)");
     EXPECT_EQ(caseError(particles("1e300", tank + " water { type fluid; shape box; min (0 0); max (0.1 0.05); }\n"),
                         "case-spacing-huge"),
               "system/particleDict:5: fluid region 'water' is 0.1 m in x, less than the spacing 1e+300 m: no "

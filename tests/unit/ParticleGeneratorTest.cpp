@@ -67,6 +67,23 @@ TEST(ParticleGenerator, FluidAndContainer3D) {
     EXPECT_TRUE(hasParticleAt(p, ParticleType::Dummy, -0.015, -0.015, -0.015));
 }
 
+TEST(ParticleGenerator, AContainerWithALidIsClosedByTheSameLayers) {
+    auto files = test::smallCase2D();
+    files["system/particleDict"] =
+        "dimensions 2;\nspacing 0.01;\nregions {\n water { type fluid; shape box; min (0 0); max (0.1 0.12); }\n"
+        " tank { type wall; shape container; min (0 0); max (0.1 0.1); wallLayers 2; dummyLayers 2; lid yes; }\n}\n";
+    Particles p = generateParticles(readCase(test::writeCase("gen-lid", files)));
+    // (10 + 8) x (10 + 8) lattice minus the 10 x 10 inside = 224, of which the
+    // first two layers, 14 x 14 - 10 x 10 = 96, are wall. The fluid above the
+    // inside (0.1 to 0.12 m) lies in the lid and is not made.
+    EXPECT_EQ(p.count(ParticleType::Fluid), 100u);
+    EXPECT_EQ(p.count(ParticleType::Wall), 96u);
+    EXPECT_EQ(p.count(ParticleType::Dummy), 128u);
+    EXPECT_TRUE(hasParticleAt(p, ParticleType::Wall, 0.105, 0.105, 0));   // inner corner of the lid
+    EXPECT_TRUE(hasParticleAt(p, ParticleType::Wall, 0.045, 0.115, 0));   // the lid's second layer
+    EXPECT_TRUE(hasParticleAt(p, ParticleType::Dummy, 0.045, 0.135, 0));  // its outer layer
+}
+
 TEST(ParticleGenerator, FluidOverlappingWallsIsNotCreated) {
     Case c = caseWith(
         "dimensions 2; spacing 0.01;\nregions {\n"
@@ -95,7 +112,7 @@ TEST(ParticleGenerator, ContainerWallsSitOutsideAnInnerSizeThatIsNotAMultiple) {
     EXPECT_TRUE(hasParticleAt(p, ParticleType::Wall, 0.095 + 0.005, 0.045, 0));
     EXPECT_TRUE(hasParticleAt(p, ParticleType::Wall, -0.005, 0.045, 0));
     for (std::size_t i = 0; i < p.size(); ++i)
-        if (p.type[i] != MPS_FLUID) EXPECT_TRUE(p.x[i] < 0 || p.x[i] > 0.095 || p.y[i] < 0);
+        EXPECT_TRUE(p.type[i] == MPS_FLUID || p.x[i] < 0 || p.x[i] > 0.095 || p.y[i] < 0);
 }
 
 TEST(ParticleGenerator, DomainGrowsTheBoundingBox) {

@@ -123,3 +123,25 @@ TEST(WallGuard, ABoxIsLeftByTheFaceTheParticleCameThrough) {
     double outside[3] = {0.99, 0.05, 0}, x[3] = {1, 0, 0};
     EXPECT_FALSE(mps_keep_out_of_solid(2, MPS_SOLID_BOX, 0, lo, hi, still, left, outside, x));
 }
+
+TEST(WallGuard, ALidKeepsTheFluidInAndAnOpenTopDoesNot) {
+    const double lo[3] = {0, 0, 0}, hi[3] = {1, 0.5, 0}, still[3] = {0, 0, 0};
+    // Through the lid from inside: back under it, without the upward speed.
+    double r[3] = {0.3, 0.51, 0}, u[3] = {0.2, 3, 0};
+    const double from[3] = {0.3, 0.49, 0};
+    EXPECT_TRUE(mps_keep_out_of_solid(2, MPS_SOLID_CLOSED_CONTAINER, 0.04, lo, hi, still, from, r, u));
+    EXPECT_DOUBLE_EQ(r[1], 0.5);
+    EXPECT_DOUBLE_EQ(u[0], 0.2);
+    EXPECT_DOUBLE_EQ(u[1], 0);
+    // Beyond the lid's thickness, and over an open container's top: nothing to do.
+    double above[3] = {0.3, 0.55, 0}, v[3] = {0, 3, 0};
+    EXPECT_FALSE(mps_keep_out_of_solid(2, MPS_SOLID_CLOSED_CONTAINER, 0.04, lo, hi, still, from, above, v));
+    double open[3] = {0.3, 0.51, 0};
+    EXPECT_FALSE(mps_keep_out_of_solid(2, MPS_SOLID_CONTAINER, 0.04, lo, hi, still, from, open, v));
+    // The side wall of a closed tank reaches over the lid's height.
+    double side[3] = {1.01, 0.52, 0}, w[3] = {1, 0, 0};
+    const double fromSide[3] = {0.99, 0.49, 0};
+    EXPECT_TRUE(mps_keep_out_of_solid(2, MPS_SOLID_CLOSED_CONTAINER, 0.04, lo, hi, still, fromSide, side, w));
+    EXPECT_DOUBLE_EQ(side[0], 1);
+    EXPECT_DOUBLE_EQ(side[1], 0.5);
+}

@@ -1,6 +1,7 @@
 #include "CaseOutput.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -41,13 +42,14 @@ Series readSeries(const fs::path& dir, const std::string& name, const std::strin
     std::string line;
     while (std::getline(in, line)) {
         if (line.empty() || line[0] == '#') continue;
+        // Word by word through strtod, which reads the "nan" of a dry probe (operator>> stops there).
         std::istringstream fields(line);
-        double t, v;
-        fields >> t;
-        s.time.push_back(t);
-        for (std::size_t k = 0; fields >> v; ++k) {
+        std::string word;
+        fields >> word;
+        s.time.push_back(std::strtod(word.c_str(), nullptr));
+        for (std::size_t k = 0; fields >> word; ++k) {
             if (s.columns.size() <= k) s.columns.resize(k + 1);
-            s.columns[k].push_back(v);
+            s.columns[k].push_back(std::strtod(word.c_str(), nullptr));
         }
     }
     return s;
