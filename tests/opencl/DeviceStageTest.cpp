@@ -226,6 +226,64 @@ TEST(DeviceStage, KeepingTheFluidOutOfTheWallsMatchesTheReference) {
         }
 }
 
+// The same with a lid (shape container; lid yes;): water against the lid of
+// the shaken closed tank, a fifth of it moved up into the lid and to -x.
+TEST(DeviceStage, KeepingTheFluidOutOfALidMatchesTheReference) {
+    for (int dims : {2, 3})
+        for (const Precision& precision : precisions) {
+            SCOPED_TRACE(std::to_string(dims) + "D, " + precision.name);
+            auto files = smallCase2D();
+            files["system/mpsSchemes"] = "collision { enabled yes; }\n";
+            files["constant/dynamicMotionDict"] =
+                "shake { type oscillatingLinear; amplitude (0.02 0 0); omega 12; phase 0; }\n";
+            files["system/particleDict"] =
+                dims == 3 ? "dimensions 3;\nspacing 0.01;\nregions {\n water { type fluid; shape box; min (0 0 0.05); "
+                            "max (0.08 0.06 0.1); }\n tank { type wall; shape container; min (0 0 0); max (0.1 0.06 0.1); "
+                            "lid yes; motion shake; }\n}\n"
+                          : "dimensions 2;\nspacing 0.005;\nregions {\n water { type fluid; shape box; min (0 0.05); "
+                            "max (0.1 0.1); }\n tank { type wall; shape container; min (0 0); max (0.12 0.1); lid yes; "
+                            "motion shake; }\n}\n";
+            if (dims == 3) files["constant/g"] = "value (0 0 -9.81);\n";
+            const CaseSetup s(writeCase("stage-lid-" + std::to_string(dims) + "d", files));
+            ASSERT_EQ(s.k.solids.size(), 1u);
+            ASSERT_EQ(s.k.solids[0].kind, MPS_SOLID_CLOSED_CONTAINER);
+            Particles input = s.particles;
+            const double l0 = s.k.model.spacing;
+            const auto motions = s.motionAt(0.05);
+            const PlacedSolid tank = placeSolid(s.k.solids[0], motions);
+            const auto inWalls = [&](const Particles& p) {
+                const double e = precision.tolerance * l0;
+                const double lo[3] = {tank.lo[0] - e, tank.lo[1] - e, tank.lo[2] - e},
+                             hi[3] = {tank.hi[0] + e, tank.hi[1] + e, tank.hi[2] + e};
+                int count = 0;
+                for (std::size_t i = 0; i < p.size(); ++i) {
+                    const double r[3] = {p.x[i], p.y[i], p.z[i]};
+                    count += p.type[i] == MPS_FLUID &&
+                             mps_in_container_solid(dims, -1, s.k.solids[0].thickness - 2 * e, lo, hi, r);
+                }
+                return count;
+            };
+            for (std::size_t i = 0; i < input.size(); i += 5)
+                if (input.type[i] == MPS_FLUID) {
+                    input.x[i] -= 1.5 * l0;
+                    (dims == 3 ? input.z[i] : input.y[i]) += 1.5 * l0;
+                }
+            EXPECT_GT(inWalls(input), 10);
+            BothBackends both(s, input, precision.name);
+            both.run([&](Backend& b) {
+                b.correctByPressure(1e-5);
+                b.keepOutOfWalls(motions);
+            });
+            const auto [want, got] = both.states(input);
+            EXPECT_EQ(inWalls(want), 0);
+            EXPECT_EQ(inWalls(got), 0);
+            const Difference d = compare(want, got, both.l0);
+            print("keeping out of the lid", d);
+            EXPECT_LT(d.position, precision.tolerance);
+            EXPECT_LT(d.velocity, precision.tolerance);
+        }
+}
+
 TEST(DeviceStage, ShiftingMatchesTheReference) {
     for (int dims : {2, 3})
         for (const Precision& precision : precisions) {
