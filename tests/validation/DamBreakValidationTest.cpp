@@ -14,6 +14,7 @@
 #include "TestCase.hpp"
 #include "ValidationRun.hpp"
 #include "metrics/DamBreak2DMetrics.hpp"
+#include "metrics/SphericTest2Metrics.hpp"
 
 using namespace mps;
 using namespace mps::test;
@@ -144,3 +145,29 @@ TEST_P(DamBreak2D, AColumnOfAnotherSizeWrittenFromTheContract) {
 
 INSTANTIATE_TEST_SUITE_P(OnEveryBackend, DamBreak2D, testing::ValuesIn(validationBackends()),
                          [](const testing::TestParamInfo<std::string>& info) { return info.param; });
+
+// SPHERIC Test 2 coarse, for CI: damBreak3D at l0 = 0.04 m (9,750 fluid
+// particles, the box four particles high) to 0.55 s, just past the first
+// impact on the box (0.41 s measured). At this spacing the front arrives
+// 0.077 s late and the P1 peak is 80 % off (cpu reference); the bounds are
+// what a broken model fails: an impact within 0.1 s of the measured one,
+// and the water heights H2 and H4 within 0.025 m RMS of the measured ones
+// (0.020 and 0.018 m here; issue 13's target at the tutorial's spacing is
+// 0.02 m).
+TEST(DamBreak3DCoarse, ImpactsTheBoxAndFollowsTheMeasuredHeights) {
+    const std::string backend = validationBackends().back();  // opencl where built: PoCL in CI
+    const TutorialRun run =
+        runTutorial("damBreak3D", backend, "endTime 0.55;\nwriteInterval 0.05;\n", "", "spacing 0.04;\n");
+    ASSERT_EQ(run.status, 0) << run.log.substr(run.log.size() > 3000 ? run.log.size() - 3000 : 0);
+    const metrics::SphericTest2 s = metrics::compareWithSphericTest2(run);
+    const double delay = s.p1.impact - s.p1Measured.impact;
+    std::printf("damBreak3D at l0 = 0.04 m on %s: P1 impact at %.3f s (measured %.3f s, %+.3f s), peak %.0f Pa "
+                "(measured %.0f Pa); H2 RMS %.4f m, H4 RMS %.4f m\n",
+                backend.c_str(), s.p1.impact, s.p1Measured.impact, delay, s.p1.peak, s.p1Measured.peak,
+                s.h2.rms, s.h4.rms);
+    ASSERT_FALSE(std::isnan(s.p1.impact)) << "no impact on the box";
+    EXPECT_GT(delay, -0.02);
+    EXPECT_LT(delay, 0.1);
+    EXPECT_LT(s.h2.rms, 0.025);
+    EXPECT_LT(s.h4.rms, 0.025);
+}

@@ -26,9 +26,11 @@ std::vector<std::string> validationBackends() {
 }
 
 TutorialRun runTutorial(const std::string& name, const std::string& backend,
-                        const std::string& controlDictExtra, const std::string& schemesExtra) {
-    const fs::path dir =
-        freshDir("validation-" + name + "-" + backend + (schemesExtra.empty() ? "" : "-schemes")) / name;
+                        const std::string& controlDictExtra, const std::string& schemesExtra,
+                        const std::string& particleDictExtra) {
+    const fs::path dir = freshDir("validation-" + name + "-" + backend + (schemesExtra.empty() ? "" : "-schemes") +
+                                  (particleDictExtra.empty() ? "" : "-particles")) /
+                         name;
     fs::create_directories(dir);
     const fs::path source = fs::path(MPS_TUTORIALS_DIR) / name;
     for (const char* sub : {"system", "constant"})
@@ -36,6 +38,8 @@ TutorialRun runTutorial(const std::string& name, const std::string& backend,
     if (!controlDictExtra.empty())
         std::ofstream(dir / "system/controlDict", std::ios::app) << controlDictExtra;
     if (!schemesExtra.empty()) std::ofstream(dir / "system/mpsSchemes", std::ios::app) << schemesExtra;
+    if (!particleDictExtra.empty())
+        std::ofstream(dir / "system/particleDict", std::ios::app) << particleDictExtra;
     return runCase(dir, backend);
 }
 

@@ -18,11 +18,13 @@ struct TutorialRun : metrics::CaseOutput {
 };
 
 // Copies tutorials/<name> (system/ and constant/ only) to a fresh folder,
-// applies `controlDictExtra` and `schemesExtra` (entries appended to
-// controlDict and mpsSchemes, which override earlier ones) and runs it.
+// applies `controlDictExtra`, `schemesExtra` and `particleDictExtra`
+// (entries appended to controlDict, mpsSchemes and particleDict, which
+// override earlier ones) and runs it.
 // `backend` is cpu (the reference) or opencl (the default device, double).
 TutorialRun runTutorial(const std::string& name, const std::string& backend,
-                        const std::string& controlDictExtra = "", const std::string& schemesExtra = "");
+                        const std::string& controlDictExtra = "", const std::string& schemesExtra = "",
+                        const std::string& particleDictExtra = "");
 
 // Runs the case in `dir` in this process, writes its log to log.mpsSolver and reads its output back.
 TutorialRun runCase(const std::filesystem::path& dir, const std::string& backend);
