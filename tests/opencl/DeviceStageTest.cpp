@@ -178,6 +178,58 @@ TEST(DeviceStage, CollisionMatchesTheReference) {
         }
 }
 
+namespace {
+
+// Fluid counted inside the walls of the case's one container (open above,
+// or closed: openAxis -1), placed by `motions`, by more than the
+// precision's rounding (single puts a particle on a face rounded to float).
+int fluidInWalls(const CaseSetup& s, const std::vector<MotionState>& motions, const Particles& p,
+                 double tolerance, int openAxis) {
+    const PlacedSolid tank = placeSolid(s.k.solids[0], motions);
+    const double e = tolerance * s.k.model.spacing;
+    const double lo[3] = {tank.lo[0] - e, tank.lo[1] - e, tank.lo[2] - e},
+                 hi[3] = {tank.hi[0] + e, tank.hi[1] + e, tank.hi[2] + e};
+    int count = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const double r[3] = {p.x[i], p.y[i], p.z[i]};
+        count += p.type[i] == MPS_FLUID &&
+                 mps_in_container_solid(s.k.dimensions, openAxis, s.k.solids[0].thickness - 2 * e, lo, hi, r);
+    }
+    return count;
+}
+
+// Moves a fifth of the fluid of `s` by 1.5 l0 to -x and `vertical` times
+// 1.5 l0 up, then checks that both backends take it out of the walls alike
+// and leave none inside.
+void expectKeptOutOfWalls(const CaseSetup& s, const Precision& precision, double vertical, int openAxis,
+                          const char* what) {
+    ASSERT_EQ(s.k.solids.size(), 1u);
+    const int dims = s.k.dimensions;
+    const double l0 = s.k.model.spacing;
+    const auto motions = s.motionAt(0.05);  // the tank 11 mm to +x, at 0.2 m/s
+    Particles input = shaken(s);
+    for (std::size_t i = 0; i < input.size(); i += 5)
+        if (input.type[i] == MPS_FLUID) {
+            input.x[i] -= 1.5 * l0;
+            (dims == 3 ? input.z[i] : input.y[i]) += vertical * 1.5 * l0;
+        }
+    EXPECT_GT(fluidInWalls(s, motions, input, precision.tolerance, openAxis), 10);
+    BothBackends both(s, input, precision.name);
+    both.run([&](Backend& b) {
+        b.correctByPressure(1e-5);
+        b.keepOutOfWalls(motions);
+    });
+    const auto [want, got] = both.states(input);
+    EXPECT_EQ(fluidInWalls(s, motions, want, precision.tolerance, openAxis), 0);
+    EXPECT_EQ(fluidInWalls(s, motions, got, precision.tolerance, openAxis), 0);
+    const Difference d = compare(want, got, both.l0);
+    print(what, d);
+    EXPECT_LT(d.position, precision.tolerance);
+    EXPECT_LT(d.velocity, precision.tolerance);
+}
+
+}  // namespace
+
 // Issue 12, finding 12: fluid moved into the floor, the side walls and the
 // corners of the shaken tank (placed by its motion) comes back out the same
 // on both backends, and none is left inside.
@@ -185,44 +237,7 @@ TEST(DeviceStage, KeepingTheFluidOutOfTheWallsMatchesTheReference) {
     for (int dims : {2, 3})
         for (const Precision& precision : precisions) {
             SCOPED_TRACE(std::to_string(dims) + "D, " + precision.name);
-            const CaseSetup s = shakenTank(dims);
-            ASSERT_EQ(s.k.solids.size(), 1u);
-            Particles input = shaken(s);
-            const double l0 = s.k.model.spacing;
-            const auto motions = s.motionAt(0.05);  // the tank 11 mm to +x, at 0.2 m/s
-            const PlacedSolid tank = placeSolid(s.k.solids[0], motions);
-            // Fluid inside the walls by more than the precision's rounding (single puts a particle on a face
-            // rounded to float).
-            const auto inWalls = [&](const Particles& p) {
-                const double e = precision.tolerance * l0;
-                const double lo[3] = {tank.lo[0] - e, tank.lo[1] - e, tank.lo[2] - e},
-                             hi[3] = {tank.hi[0] + e, tank.hi[1] + e, tank.hi[2] + e};
-                int count = 0;
-                for (std::size_t i = 0; i < p.size(); ++i) {
-                    const double r[3] = {p.x[i], p.y[i], p.z[i]};
-                    count += p.type[i] == MPS_FLUID &&
-                             mps_in_container_solid(dims, dims - 1, s.k.solids[0].thickness - 2 * e, lo, hi, r);
-                }
-                return count;
-            };
-            for (std::size_t i = 0; i < input.size(); i += 5)  // a fifth of the fluid down and to -x by 1.5 l0
-                if (input.type[i] == MPS_FLUID) {
-                    input.x[i] -= 1.5 * l0;
-                    (dims == 3 ? input.z[i] : input.y[i]) -= 1.5 * l0;
-                }
-            EXPECT_GT(inWalls(input), 20);
-            BothBackends both(s, input, precision.name);
-            both.run([&](Backend& b) {
-                b.correctByPressure(1e-5);
-                b.keepOutOfWalls(motions);
-            });
-            const auto [want, got] = both.states(input);
-            EXPECT_EQ(inWalls(want), 0);
-            EXPECT_EQ(inWalls(got), 0);
-            const Difference d = compare(want, got, both.l0);
-            print("keeping out of the walls", d);
-            EXPECT_LT(d.position, precision.tolerance);
-            EXPECT_LT(d.velocity, precision.tolerance);
+            expectKeptOutOfWalls(shakenTank(dims), precision, -1, dims - 1, "keeping out of the walls");
         }
 }
 
@@ -245,42 +260,8 @@ TEST(DeviceStage, KeepingTheFluidOutOfALidMatchesTheReference) {
                             "motion shake; }\n}\n";
             if (dims == 3) files["constant/g"] = "value (0 0 -9.81);\n";
             const CaseSetup s(writeCase("stage-lid-" + std::to_string(dims) + "d", files));
-            ASSERT_EQ(s.k.solids.size(), 1u);
             ASSERT_EQ(s.k.solids[0].kind, MPS_SOLID_CLOSED_CONTAINER);
-            Particles input = s.particles;
-            const double l0 = s.k.model.spacing;
-            const auto motions = s.motionAt(0.05);
-            const PlacedSolid tank = placeSolid(s.k.solids[0], motions);
-            const auto inWalls = [&](const Particles& p) {
-                const double e = precision.tolerance * l0;
-                const double lo[3] = {tank.lo[0] - e, tank.lo[1] - e, tank.lo[2] - e},
-                             hi[3] = {tank.hi[0] + e, tank.hi[1] + e, tank.hi[2] + e};
-                int count = 0;
-                for (std::size_t i = 0; i < p.size(); ++i) {
-                    const double r[3] = {p.x[i], p.y[i], p.z[i]};
-                    count += p.type[i] == MPS_FLUID &&
-                             mps_in_container_solid(dims, -1, s.k.solids[0].thickness - 2 * e, lo, hi, r);
-                }
-                return count;
-            };
-            for (std::size_t i = 0; i < input.size(); i += 5)
-                if (input.type[i] == MPS_FLUID) {
-                    input.x[i] -= 1.5 * l0;
-                    (dims == 3 ? input.z[i] : input.y[i]) += 1.5 * l0;
-                }
-            EXPECT_GT(inWalls(input), 10);
-            BothBackends both(s, input, precision.name);
-            both.run([&](Backend& b) {
-                b.correctByPressure(1e-5);
-                b.keepOutOfWalls(motions);
-            });
-            const auto [want, got] = both.states(input);
-            EXPECT_EQ(inWalls(want), 0);
-            EXPECT_EQ(inWalls(got), 0);
-            const Difference d = compare(want, got, both.l0);
-            print("keeping out of the lid", d);
-            EXPECT_LT(d.position, precision.tolerance);
-            EXPECT_LT(d.velocity, precision.tolerance);
+            expectKeptOutOfWalls(s, precision, +1, -1, "keeping out of the lid");
         }
 }
 
