@@ -56,7 +56,9 @@ MPS_INLINE bool mps_in_box(int dimensions, const mps_real lo[3], const mps_real 
  * correction) lies on, to the nearest point there, and removes from u the
  * component into the solid of u - wall (the wall's velocity); returns whether
  * r moved. A `from` inside the solid too (a wall's motion took it over the
- * particle) leaves by the nearest face. */
+ * particle) leaves by the nearest face. A container's way back in is to the
+ * nearest point of its inner volume; its way out, the outer faces (for an
+ * open one, also the rim of its walls' top). */
 MPS_INLINE bool mps_keep_out_of_solid(int dimensions, int kind, mps_real thickness, const mps_real lo[3],
                                       const mps_real hi[3], const mps_real wall[3], const mps_real from[3],
                                       mps_real r[3], mps_real u[3]) {

@@ -12,7 +12,7 @@ namespace mps {
 // A wall region as a solid that the fluid is kept out of (formulas/WallGuard.h),
 // where it is at t = 0; it moves with its motion.
 struct WallSolid {
-    int kind = 0;  // MPS_SOLID_BOX or MPS_SOLID_CONTAINER
+    int kind = 0;  // MPS_SOLID_BOX, MPS_SOLID_CONTAINER or MPS_SOLID_CLOSED_CONTAINER
     double thickness = 0;  // a container's wall and dummy layers, m
     Vector3 lo{}, hi{};
     int motion = -1;  // index into the step's motions, -1 fixed

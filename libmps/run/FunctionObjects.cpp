@@ -46,6 +46,7 @@ class ProbesFormatFile : public FunctionObject {
             const Vector3& l = f.locations[i];
             out_ << "# Probe " << i << " (" << l[0] << ' ' << l[1] << ' ' << l[2] << ")\n";
         }
+        if (!f.motion.empty()) out_ << "# Locations at t = 0, riding motion " << f.motion << '\n';
         out_ << '#' << std::setw(width - 1) << "Probe";
         for (std::size_t i = 0; i < f.locations.size(); ++i) out_ << std::setw(width) << i;
         out_ << "\n#" << std::setw(width - 1) << "Time" << '\n';

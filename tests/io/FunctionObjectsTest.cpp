@@ -141,11 +141,13 @@ TEST(Probes, ANegativeWindowIsAnError) {
 
 namespace {
 
-// The small case with its tank riding `slide`: d(t) = (0.2 0.01 0) sin(2 t).
+// The small case with its tank riding `slide`: d(t) - d(0) = (0.2 0.01 0) (1 - cos 2t),
+// d(0) not zero.
 Case slidingCase(const std::string& name, const std::string& functions) {
     auto files = test::smallCase2D();
     files["system/controlDict"] += "functions {\n" + functions + "}\n";
-    files["constant/dynamicMotionDict"] = "slide { type oscillatingLinear; amplitude (0.2 0.01 0); omega 2; }\n";
+    files["constant/dynamicMotionDict"] =
+        "slide { type oscillatingLinear; amplitude (0.2 0.01 0); omega 2; phase -1.5707963267948966; }\n";
     return readCase(test::writeCase(name, files));
 }
 

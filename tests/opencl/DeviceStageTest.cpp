@@ -199,10 +199,11 @@ int fluidInWalls(const CaseSetup& s, const std::vector<MotionState>& motions, co
 }
 
 // Moves a fifth of the fluid of `s` by 1.5 l0 to -x and `vertical` times
-// 1.5 l0 up, then checks that both backends take it out of the walls alike
-// and leave none inside.
+// 1.5 l0 up (more than `movedInAtLeast` particles then lie in the walls),
+// then checks that both backends take it out of the walls alike and leave
+// none inside.
 void expectKeptOutOfWalls(const CaseSetup& s, const Precision& precision, double vertical, int openAxis,
-                          const char* what) {
+                          int movedInAtLeast, const char* what) {
     ASSERT_EQ(s.k.solids.size(), 1u);
     const int dims = s.k.dimensions;
     const double l0 = s.k.model.spacing;
@@ -213,7 +214,7 @@ void expectKeptOutOfWalls(const CaseSetup& s, const Precision& precision, double
             input.x[i] -= 1.5 * l0;
             (dims == 3 ? input.z[i] : input.y[i]) += vertical * 1.5 * l0;
         }
-    EXPECT_GT(fluidInWalls(s, motions, input, precision.tolerance, openAxis), 10);
+    EXPECT_GT(fluidInWalls(s, motions, input, precision.tolerance, openAxis), movedInAtLeast);
     BothBackends both(s, input, precision.name);
     both.run([&](Backend& b) {
         b.correctByPressure(1e-5);
@@ -237,7 +238,7 @@ TEST(DeviceStage, KeepingTheFluidOutOfTheWallsMatchesTheReference) {
     for (int dims : {2, 3})
         for (const Precision& precision : precisions) {
             SCOPED_TRACE(std::to_string(dims) + "D, " + precision.name);
-            expectKeptOutOfWalls(shakenTank(dims), precision, -1, dims - 1, "keeping out of the walls");
+            expectKeptOutOfWalls(shakenTank(dims), precision, -1, dims - 1, 20, "keeping out of the walls");
         }
 }
 
@@ -261,7 +262,7 @@ TEST(DeviceStage, KeepingTheFluidOutOfALidMatchesTheReference) {
             if (dims == 3) files["constant/g"] = "value (0 0 -9.81);\n";
             const CaseSetup s(writeCase("stage-lid-" + std::to_string(dims) + "d", files));
             ASSERT_EQ(s.k.solids[0].kind, MPS_SOLID_CLOSED_CONTAINER);
-            expectKeptOutOfWalls(s, precision, +1, -1, "keeping out of the lid");
+            expectKeptOutOfWalls(s, precision, +1, -1, 10, "keeping out of the lid");
         }
 }
 

@@ -144,4 +144,16 @@ TEST(WallGuard, ALidKeepsTheFluidInAndAnOpenTopDoesNot) {
     EXPECT_TRUE(mps_keep_out_of_solid(2, MPS_SOLID_CLOSED_CONTAINER, 0.04, lo, hi, still, fromSide, side, w));
     EXPECT_DOUBLE_EQ(side[0], 1);
     EXPECT_DOUBLE_EQ(side[1], 0.5);
+    // Spray falling onto the lid from above stays above it, on its outer face.
+    double drop[3] = {0.3, 0.53, 0}, fall[3] = {0.1, -2, 0};
+    const double fromAbove[3] = {0.3, 0.56, 0};
+    EXPECT_TRUE(mps_keep_out_of_solid(2, MPS_SOLID_CLOSED_CONTAINER, 0.04, lo, hi, still, fromAbove, drop, fall));
+    EXPECT_DOUBLE_EQ(drop[1], 0.54);
+    EXPECT_DOUBLE_EQ(fall[0], 0.1);
+    EXPECT_DOUBLE_EQ(fall[1], 0);
+    // From inside the lid too (the lid moved over it): out by the nearest face, here back in under it.
+    double under[3] = {0.3, 0.505, 0}, v2[3] = {0, 0, 0};
+    const double fromLid[3] = {0.3, 0.51, 0};
+    EXPECT_TRUE(mps_keep_out_of_solid(2, MPS_SOLID_CLOSED_CONTAINER, 0.04, lo, hi, still, fromLid, under, v2));
+    EXPECT_DOUBLE_EQ(under[1], 0.5);
 }

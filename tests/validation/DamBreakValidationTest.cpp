@@ -148,8 +148,10 @@ INSTANTIATE_TEST_SUITE_P(OnEveryBackend, DamBreak2D, testing::ValuesIn(validatio
 
 // SPHERIC Test 2 coarse, for CI: damBreak3D at l0 = 0.04 m (9,750 fluid
 // particles, the box four particles high) to 0.55 s, just past the first
-// impact on the box (0.41 s measured). At this spacing the front arrives
-// 0.077 s late and the P1 peak is 80 % off (cpu reference); the bounds are
+// impact on the box (0.39 s measured). At this spacing the front arrives
+// 0.077 s late on PoCL and the cpu reference alike, with H2 and H4 within
+// 0.3 mm of each other, and the P1 peak 81 % (cpu) to 94 % (PoCL) high; the
+// bounds are
 // what a broken model fails: an impact within 0.1 s of the measured one,
 // and the water heights H2 and H4 within 0.025 m RMS of the measured ones
 // (0.020 and 0.018 m here; issue 13's target at the tutorial's spacing is

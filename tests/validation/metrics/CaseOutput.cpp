@@ -43,13 +43,20 @@ Series readSeries(const fs::path& dir, const std::string& name, const std::strin
     while (std::getline(in, line)) {
         if (line.empty() || line[0] == '#') continue;
         // Word by word through strtod, which reads the "nan" of a dry probe (operator>> stops there).
+        const auto number = [&](const std::string& word) {
+            char* end = nullptr;
+            const double v = std::strtod(word.c_str(), &end);
+            if (end == word.c_str() || *end != '\0')
+                throw std::runtime_error("'" + word + "' is not a number in " + (starts.front() / field).string());
+            return v;
+        };
         std::istringstream fields(line);
         std::string word;
         fields >> word;
-        s.time.push_back(std::strtod(word.c_str(), nullptr));
+        s.time.push_back(number(word));
         for (std::size_t k = 0; fields >> word; ++k) {
             if (s.columns.size() <= k) s.columns.resize(k + 1);
-            s.columns[k].push_back(std::strtod(word.c_str(), nullptr));
+            s.columns[k].push_back(number(word));
         }
     }
     return s;
