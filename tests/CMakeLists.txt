@@ -98,7 +98,8 @@ endif()
 # the run-time-against-error driver (benchmarks/runTimeVsError).
 add_library(mps_metrics validation/metrics/Curves.cpp validation/metrics/CaseOutput.cpp
   validation/metrics/DamBreak2DMetrics.cpp validation/metrics/HydrostaticMetrics.cpp
-  validation/metrics/SphericTest2Metrics.cpp validation/metrics/LongRunMetrics.cpp validation/metrics/CaseMetrics.cpp)
+  validation/metrics/SphericTest2Metrics.cpp validation/metrics/LongRunMetrics.cpp
+  validation/metrics/FreeSloshingMetrics.cpp validation/metrics/CaseMetrics.cpp)
 target_include_directories(mps_metrics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/validation)
 target_link_libraries(mps_metrics PUBLIC mps)
 target_compile_definitions(mps_metrics PRIVATE MPS_VALIDATION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/validation/data")
@@ -118,7 +119,8 @@ mps_test(validation_tests validation
   validation/DamBreakValidationTest.cpp
   validation/HydrostaticValidationTest.cpp
   validation/LongRunMetricsTest.cpp
-  validation/MovingProbeValidationTest.cpp)
+  validation/MovingProbeValidationTest.cpp
+  validation/FreeSloshingValidationTest.cpp)
 target_link_libraries(validation_tests PRIVATE mps_metrics)
 if(MPS_WITH_OPENCL)
   target_link_libraries(validation_tests PRIVATE mps_opencl)

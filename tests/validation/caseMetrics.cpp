@@ -11,7 +11,7 @@
 
 int main(int argc, char** argv) {
     if (argc != 3) {
-        std::cerr << "Usage: caseMetrics hydrostatic|damBreak2D|spheric2 CASE_DIR\n";
+        std::cerr << "Usage: caseMetrics hydrostatic|damBreak2D|spheric2|longRun|freeSloshing CASE_DIR\n";
         return 1;
     }
     try {

@@ -8,7 +8,7 @@ length (the log's fluid count times l0^2 / L), and omega_1 = sqrt(g k tanh(k h))
 k = pi / L (../shared/validation/analytic_sloshing_natural_frequencies.csv).
 Fits eta(t) = c + A exp(-d t) cos(w t + phi) over the first five periods to
   - the first mode's amplitude a1(t) = (2 / L) int eta cos(pi x / L) dx, from the
-    gauges along the tank (alongTank), and
+    gauges along the tank (alongTank, at the middles of equal parts of it), and
   - the elevation 0.02 m from the left end wall (endWalls, first column),
 and prints, for each, w against omega_1, the amplitude kept after five
 periods (exp(-5 d T)) and each period's half-swing; writes
@@ -35,6 +35,14 @@ def series(case, name):
     with open(os.path.join(folder, start, "elevation")) as f:
         rows = [[float(w) for w in line.split()] for line in f if line.strip() and not line.startswith("#")]
     return np.array(rows)
+
+
+def locations(case, name):
+    """The x of each gauge, from the '# Probe i (x y z)' lines of its file."""
+    folder = os.path.join(case, "postProcessing", name)
+    start = sorted(os.listdir(folder), key=float)[0]
+    with open(os.path.join(folder, start, "elevation")) as f:
+        return np.array([float(m.group(1)) for m in (re.match(r"# Probe \d+ \(([^ ]+) ", line) for line in f) if m])
 
 
 def depth(case):
@@ -71,9 +79,8 @@ def main(case):
     print(f"{case}: h = {h:.5f} m, omega_1 = {w1:.4f} rad/s (period {2 * math.pi / w1:.4f} s)")
     along = series(case, "alongTank")
     t = along[:, 0]
-    x = np.array([0.01 + 0.02 * i for i in range(along.shape[1] - 1)])
-    dx = L / len(x)
-    a1 = (2 / L) * (along[:, 1:] * np.cos(np.pi * x / L)).sum(axis=1) * dx
+    x = locations(case, "alongTank")  # the middles of equal parts of [0, L]
+    a1 = (2 / L) * (along[:, 1:] * np.cos(np.pi * x / L)).sum(axis=1) * (L / len(x))
     wall = series(case, "endWalls")
     fig, axes = plt.subplots(2, 1, figsize=(11, 7), sharex=True)
     for ax, (tt, y, what) in zip(axes, ((t, a1, "first mode a1"), (wall[:, 0], wall[:, 1], "elevation 0.02 m from x = 0"))):

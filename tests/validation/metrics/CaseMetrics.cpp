@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "DamBreak2DMetrics.hpp"
+#include "FreeSloshingMetrics.hpp"
 #include "HydrostaticMetrics.hpp"
 #include "LongRunMetrics.hpp"
 #include "SphericTest2Metrics.hpp"
@@ -57,7 +58,12 @@ NamedValues caseMetrics(const std::string& kind, const CaseOutput& run) {
                 {"interiorDensityLast", l.last.interior},
                 {"largestFluidSpeed", largestFluidSpeed(run.log)}};
     }
-    throw std::invalid_argument("unknown metrics '" + kind + "'; valid: hydrostatic damBreak2D spheric2 longRun");
+    if (kind == "freeSloshing") {
+        const FreeSloshing f = measureFreeSloshing(run);
+        return {{"frequencyError", f.omega / f.omegaLinear - 1}, {"amplitudeKept", f.kept}};
+    }
+    throw std::invalid_argument("unknown metrics '" + kind +
+                                "'; valid: hydrostatic damBreak2D spheric2 longRun freeSloshing");
 }
 
 }  // namespace mps::metrics

@@ -9,6 +9,8 @@
 //   spheric2     p1PeakError, p1MeanError (relative), p1ImpactDelay (s), h2RMS, h4RMS (m)
 //   longRun      steps, fluidLost, densityFirst/Last (mean n*/n0 of the fluid), interiorDensityFirst/
 //                Lowest/Last (of the fluid not on the surface), largestFluidSpeed (m/s)
+//   freeSloshing frequencyError (of the first mode, against linear theory), amplitudeKept (its last
+//                period's swing over the first's, up to five periods)
 
 #include <string>
 #include <utility>
@@ -20,7 +22,7 @@ namespace mps::metrics {
 
 using NamedValues = std::vector<std::pair<std::string, double>>;
 
-// `kind` is one of the four above; another is an error listing them.
+// `kind` is one of the five above; another is an error listing them.
 NamedValues caseMetrics(const std::string& kind, const CaseOutput& run);
 
 // The settling time of the still-water statistics, s.
