@@ -39,17 +39,17 @@ Series readSeries(const fs::path& dir, const std::string& name, const std::strin
     std::ifstream in(starts.front() / field);
     if (!in) throw std::runtime_error("cannot read " + (starts.front() / field).string());
     Series s;
+    // Word by word through strtod, which reads the "nan" of a dry probe (operator>> stops there).
+    const auto number = [&](const std::string& word) {
+        char* end = nullptr;
+        const double v = std::strtod(word.c_str(), &end);
+        if (end == word.c_str() || *end != '\0')
+            throw std::runtime_error("'" + word + "' is not a number in " + (starts.front() / field).string());
+        return v;
+    };
     std::string line;
     while (std::getline(in, line)) {
         if (line.empty() || line[0] == '#') continue;
-        // Word by word through strtod, which reads the "nan" of a dry probe (operator>> stops there).
-        const auto number = [&](const std::string& word) {
-            char* end = nullptr;
-            const double v = std::strtod(word.c_str(), &end);
-            if (end == word.c_str() || *end != '\0')
-                throw std::runtime_error("'" + word + "' is not a number in " + (starts.front() / field).string());
-            return v;
-        };
         std::istringstream fields(line);
         std::string word;
         fields >> word;
@@ -74,6 +74,12 @@ const RegionSettings& fluidRegion(const Case& c) {
     for (const auto& r : c.particles.regions)
         if (r.fluid) return r;
     throw std::runtime_error("the case has no fluid region");
+}
+
+const RegionSettings& containerRegion(const Case& c) {
+    for (const auto& r : c.particles.regions)
+        if (!r.fluid && r.container) return r;
+    throw std::runtime_error("the case has no container");
 }
 
 }  // namespace mps::metrics

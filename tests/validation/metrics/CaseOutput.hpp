@@ -36,5 +36,7 @@ double largestFluidSpeed(const std::string& log);
 
 // The fluid region of the case: the first region of type fluid.
 const RegionSettings& fluidRegion(const Case& c);
+// Its tank: the first wall region of shape container.
+const RegionSettings& containerRegion(const Case& c);
 
 }  // namespace mps::metrics

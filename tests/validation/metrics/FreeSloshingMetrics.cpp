@@ -10,12 +10,6 @@ namespace mps::metrics {
 
 namespace {
 
-const RegionSettings& containerOf(const Case& c) {
-    for (const RegionSettings& r : c.particles.regions)
-        if (!r.fluid && r.container) return r;
-    throw std::runtime_error("the case has no container: no tank length for the sloshing mode");
-}
-
 // Up to five periods of omega_1: the window the frequency and the swings are taken over.
 constexpr int periodsMeasured = 5;
 
@@ -23,15 +17,14 @@ constexpr int periodsMeasured = 5;
 
 FreeSloshing measureFreeSloshing(const CaseOutput& run) {
     const Case& c = run.c;
-    const RegionSettings& tank = containerOf(c);
+    const RegionSettings& tank = containerRegion(c);  // its inner length is the tank's
     const int dims = c.particles.dimensions;
     FreeSloshing f;
     f.length = tank.max[0] - tank.min[0];
     const double floorArea = dims == 3 ? f.length * (tank.max[1] - tank.min[1]) : f.length;
     const Particles generated = generateParticles(c);
     f.depth = generated.count(ParticleType::Fluid) * std::pow(c.particles.spacing, dims) / floorArea;
-    const double g = std::sqrt(c.physics.g[0] * c.physics.g[0] + c.physics.g[1] * c.physics.g[1] +
-                               c.physics.g[2] * c.physics.g[2]);
+    const double g = norm(c.physics.g);
     const double k = M_PI / f.length;
     f.omegaLinear = std::sqrt(g * k * std::tanh(k * f.depth));
     const double period = 2 * M_PI / f.omegaLinear;
