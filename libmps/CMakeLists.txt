@@ -20,6 +20,7 @@ add_library(mps
   mps/Shifting.cpp
   mps/WallGuard.cpp
   mps/SurfaceDetection.cpp
+  mps/SurfacePressure.cpp
   mps/PressureSource.cpp
   mps/PressureEquation.cpp
   mps/PressureSolver.cpp

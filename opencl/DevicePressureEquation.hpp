@@ -1,6 +1,7 @@
 #pragma once
 // The pressure equation on the device (ppe.cl, mps.cl's pressureSource): the
-// source of every particle, then the CSR rows by row counts, a scan and a
+// source of every particle, then (where surfacePressure extrapolates) the
+// surface particles' values, then the CSR rows by row counts, a scan and a
 // fill, then the rows cut off from every surface particle. The matrix
 // buffers grow as the run needs and are kept.
 
@@ -31,6 +32,8 @@ class DevicePressureEquation {
         program.fill(csr.rowStart, cl_int(0), count + 1);  // an empty system until the first assembly
         csr.diagonalAt = diagonalAt_;
         flag_ = program.buffer<cl_int>(1);
+        surfaceValue_ = program.buffer<Real>(count);
+        program.fill(surfaceValue_, Real(0), count);
     }
 
     void source(const StepConstants& k, const DeviceParticles<Real>& s, const GridArgs<Real>& grid,
@@ -47,6 +50,10 @@ class DevicePressureEquation {
     // The rows from the source of source(); reads back the number of entries.
     void assemble(const StepConstants& k, const DeviceParticles<Real>& s, const GridArgs<Real>& grid) {
         const MpsModel& m = k.model;
+        if (m.extrapolatesSurface())
+            program_.run("surfacePressure", count_, n(), s.real[X], s.real[Y], s.real[Z], s.integer[TYPE],
+                         s.integer[SURFACE], grid, real(m.reGradient), real(m.surfaceDistance), s.real[P],
+                         surfaceValue_);
         program_.run("rowCounts", count_, n(), s.real[X], s.real[Y], s.real[Z], s.integer[TYPE],
                      s.integer[SURFACE], grid, real(m.reLaplacian), rowCount_);
         rowScan_.exclusive(program_, rowCount_, csr.rowStart, count_ + 1);
@@ -62,7 +69,7 @@ class DevicePressureEquation {
         program_.run("fillRows", count_, n(), s.real[X], s.real[Y], s.real[Z], s.integer[TYPE],
                      s.integer[SURFACE], grid, real(m.reLaplacian),
                      real(m.pressureLaplacianCoefficient), source_,
-                     csr.rowStart, csr.column, csr.value, diagonalAt_, rhs, equationRow_);
+                     csr.rowStart, csr.column, csr.value, diagonalAt_, rhs, equationRow_, surfaceValue_);
         // Rows cut off from the surface: spread the reach until it stops growing (checked every 4 sweeps).
         program_.run("seedReached", count_, n(), csr.rowStart, csr.value, diagonalAt_, equationRow_,
                      reached_);
@@ -122,6 +129,7 @@ class DevicePressureEquation {
     std::size_t count_, capacity_ = 0;
     DeviceScan rowScan_;
     cl::Buffer source_, rowCount_, diagonalAt_, equationRow_, reached_, flag_;
+    cl::Buffer surfaceValue_;  // the surface particles' pressures (formulas/SurfacePressure.h)
 };
 
 }  // namespace mps

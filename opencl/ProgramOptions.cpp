@@ -30,6 +30,7 @@ std::string buildOptions(const StepConstants& k, const ProgramFeatures& f, bool 
     if (!k.solids.empty()) o << " -DHAS_WALL_GUARD";
     o << ' ' << kernelChoices().buildOption(m.kernel) << ' '
       << surfaceDetectionChoices().buildOption(m.surface) << ' '
+      << surfacePressureChoices().buildOption(m.surfacePressure) << ' '
       << pressureSourceChoices().buildOption(m.source) << ' '
       << pressureGradientChoices().buildOption(m.gradient) << ' '
       << pressureLaplacianChoices().buildOption(m.pressureLaplacian) << ' ' << shiftingChoices().buildOption(m.shifting);
@@ -41,7 +42,7 @@ std::vector<std::string> programFiles(bool accDouble) {
     if (accDouble) files.push_back("programs/fp64.cl");
     for (const char* f : {"Real.h", "ParticleTypes.h", "Weight.h", "Laplacian.h", "Kinematics.h",
                           "Viscosity.h", "Collision.h", "SurfaceDetection.h", "PressureSource.h",
-                          "PressureEquation.h", "PressureGradient.h", "Shifting.h", "StepCheck.h", "WallGuard.h"})
+                          "PressureEquation.h", "PressureGradient.h", "SurfacePressure.h", "Shifting.h", "StepCheck.h", "WallGuard.h"})
         files.push_back(std::string("formulas/") + f);
     for (const char* f : {"SolverSlots.h", "grid.cl", "cells.cl", "scan.cl", "mps.cl", "ppe.cl", "linalg.cl",
                           "check.cl", "gather.cl"})

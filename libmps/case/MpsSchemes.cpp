@@ -6,6 +6,7 @@
 #include "case/choices/PressureSourceChoices.hpp"
 #include "case/choices/ShiftingChoices.hpp"
 #include "case/choices/SurfaceDetectionChoices.hpp"
+#include "case/choices/SurfacePressureChoices.hpp"
 
 namespace mps {
 
@@ -37,7 +38,7 @@ std::string readFamily(const Dictionary& d, const ChoiceTable<Value>& table, Sch
 }  // namespace
 
 SchemeSettings readMpsSchemes(const Dictionary& d) {
-    d.checkKeys({"kernel", "radii", "pressureSource", "surfaceDetection", "pressureGradient",
+    d.checkKeys({"kernel", "radii", "pressureSource", "surfaceDetection", "surfacePressure", "pressureGradient",
                  "pressureLaplacian", "negativePressure", "collision", "shifting", "keepFluidOutOfWalls"});
     SchemeSettings s;
     s.kernel = d.getChoiceOr("kernel", kernelChoices().keywords(), s.kernel);
@@ -50,6 +51,7 @@ SchemeSettings readMpsSchemes(const Dictionary& d) {
     }
     if (d.found("pressureSource")) s.pressureSource = readFamily(d, pressureSourceChoices(), s);
     if (d.found("surfaceDetection")) s.surfaceDetection = readFamily(d, surfaceDetectionChoices(), s);
+    if (d.found("surfacePressure")) s.surfacePressure = readFamily(d, surfacePressureChoices(), s);
     if (d.found("pressureGradient")) s.pressureGradient = readFamily(d, pressureGradientChoices(), s);
     if (d.found("pressureLaplacian")) s.pressureLaplacian = readFamily(d, pressureLaplacianChoices(), s);
     if (d.found("shifting")) s.shifting = readFamily(d, shiftingChoices(), s);

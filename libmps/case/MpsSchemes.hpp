@@ -21,6 +21,8 @@ struct SchemeSettings {
     double beta = 0.97;
     double alpha = 0.9;
     std::string pressureGradient = "minimum";  // PressureGradientChoices.hpp
+    std::string surfacePressure = "zero";      // SurfacePressureChoices.hpp
+    double surfaceDistance = 0.5;              // l0: where p = 0 lies beyond a surface particle
     std::string pressureLaplacian = "standard";  // PressureLaplacianChoices.hpp
     bool clampNegativePressure = true;         // negativePressure clamp | keep
     std::string shifting = "none";             // ShiftingChoices.hpp

@@ -4,10 +4,12 @@
  *    (Laplacian.h: weights w, coefficient c) at the Laplacian radius,
  *    negated so A is symmetric positive definite:
  *      A_ii = c sum_j w_ij,  A_ij = -c w_ij,  b_i = -source_i,
- *    over neighbours j that are fluid or wall; a surface neighbour has p = 0,
- *    so it adds to the diagonal only;
- *  - a surface particle (p = 0, Dirichlet) or a dummy particle (not in the
- *    equation): A_ii = 1, b_i = 0.
+ *    over neighbours j that are fluid or wall; a surface neighbour's p is
+ *    known, p_s,j (SurfacePressure.h; 0 unless surfacePressure extrapolates),
+ *    so it adds to the diagonal and c w_ij p_s,j to b_i, which keeps A
+ *    symmetric;
+ *  - a surface particle (Dirichlet): A_ii = 1, b_i = p_s,i;
+ *  - a dummy particle (not in the equation): A_ii = 1, b_i = 0.
  * A group of rows not connected to any surface particle would leave A
  * singular (pressure defined up to a constant); as MPS-Basic does, their
  * diagonal is doubled. */

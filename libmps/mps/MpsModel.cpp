@@ -38,6 +38,8 @@ MpsModel makeMpsModel(const Case& c) {
     m.surface = surfaceDetectionChoices().of(s.surfaceDetection).value;
     m.beta = s.beta;
     m.alpha = s.alpha;
+    m.surfacePressure = surfacePressureChoices().of(s.surfacePressure).value;
+    m.surfaceDistance = s.surfaceDistance * m.spacing;
     m.gradient = pressureGradientChoices().of(s.pressureGradient).value;
     m.clampNegativePressure = s.clampNegativePressure;
     m.collision = s.collision;

@@ -14,6 +14,7 @@
 #include "case/choices/PressureSourceChoices.hpp"
 #include "case/choices/ShiftingChoices.hpp"
 #include "case/choices/SurfaceDetectionChoices.hpp"
+#include "case/choices/SurfacePressureChoices.hpp"
 
 namespace mps {
 
@@ -34,6 +35,8 @@ struct MpsModel {
     double gamma = 0.01;
     SurfaceDetectionType surface = SurfaceDetectionType::Asymmetry;
     double beta = 0.97, alpha = 0.9;
+    SurfacePressureType surfacePressure = SurfacePressureType::Zero;
+    double surfaceDistance = 0;  // m, where p = 0 lies beyond a surface particle (extrapolated)
     PressureGradientType gradient = PressureGradientType::Minimum;
     bool clampNegativePressure = true;
     bool collision = true;
@@ -50,6 +53,8 @@ struct MpsModel {
     bool viscous() const { return nu > 0; }
     // Whether the step shifts the particles (on the device: HAS_SHIFTING).
     bool shifts() const { return shifting != ShiftingType::None; }
+    // Whether the surface particles take a pressure other than 0 (formulas/SurfacePressure.h).
+    bool extrapolatesSurface() const { return surfacePressure == SurfacePressureType::Extrapolated; }
 };
 
 // Reads the numbers from the case and computes the lattice references.

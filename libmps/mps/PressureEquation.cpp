@@ -56,7 +56,8 @@ std::size_t doubleUnconnectedDiagonals(PressureSystem& sys) {
 
 void assemblePressureEquation(const StepConstants& k, const NeighbourList& neighbours, const Particles& s,
                               const std::vector<std::int32_t>& surface, const std::vector<double>& source,
-                              PressureSystem& sys) {
+                              const std::vector<double>& surfacePressure, PressureSystem& sys) {
+    const auto known = [&](std::size_t j) { return surfacePressure.empty() ? 0.0 : surfacePressure[j]; };
     const MpsModel& m = k.model;
     const int kernel = static_cast<int>(m.kernel);
     const double re = m.reLaplacian, re2 = re * re;
@@ -75,7 +76,7 @@ void assemblePressureEquation(const StepConstants& k, const NeighbourList& neigh
         sys.inEquation[i] = inEquation ? 1 : 0;
         row.clear();
         double diagonal = 1;
-        sys.rhs[i] = 0;
+        sys.rhs[i] = mps_has_pressure(s.type[i]) ? known(i) : 0;
         if (inEquation) {
             diagonal = 0;
             sys.rhs[i] = -source[i];
@@ -86,7 +87,10 @@ void assemblePressureEquation(const StepConstants& k, const NeighbourList& neigh
                 if (r2 >= re2) continue;
                 const double a = mps_laplacian_entry(laplacian, kernel, k.dimensions, re, c, r2);
                 diagonal += a;
-                if (!surface[*j]) row.emplace_back(static_cast<int>(*j), -a);
+                if (!surface[*j])
+                    row.emplace_back(static_cast<int>(*j), -a);
+                else
+                    sys.rhs[i] += a * known(*j);
             }
             mps_close_row(&diagonal, &sys.rhs[i]);
         }

@@ -12,6 +12,7 @@
 #include "mps/Shifting.hpp"
 #include "mps/StepCheck.hpp"
 #include "mps/SurfaceDetection.hpp"
+#include "mps/SurfacePressure.hpp"
 #include "mps/WallGuard.hpp"
 
 namespace mps {
@@ -89,7 +90,9 @@ void ReferenceBackend::pressureSource(double dt) {
 }
 
 void ReferenceBackend::assemblePressureEquation() {
-    mps::assemblePressureEquation(constants(), neighbours_, state_, state_.surface, source_, system_);
+    mps::surfacePressure(constants(), neighbours_, state_, state_.surface, surfacePressure_);
+    mps::assemblePressureEquation(constants(), neighbours_, state_, state_.surface, source_, surfacePressure_,
+                                  system_);
 }
 
 PressureSolveReport ReferenceBackend::solvePressure() {

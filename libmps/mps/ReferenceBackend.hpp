@@ -59,7 +59,7 @@ class ReferenceBackend : public Backend {
     NeighbourList neighbours_;
     std::vector<double> scratch_[3];
     std::array<std::vector<double>, 3> corrected_;  // positions before the last pressure correction
-    std::vector<double> numberDensity_, source_;
+    std::vector<double> numberDensity_, source_, surfacePressure_;
     PressureSystem system_;
     std::optional<PressureSolver> solver_;
 };

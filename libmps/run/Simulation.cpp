@@ -183,7 +183,8 @@ void Run::logModel(const MpsModel& m) {
          << " " << m.n0Laplacian << ", lambda " << m.lambda / (m.spacing * m.spacing) << " l0^2, |F|0 "
          << m.F0 << "\n"
          << "     source " << pressureSourceChoices().describe(s, s.pressureSource) << "; surface "
-         << surfaceDetectionChoices().describe(s, s.surfaceDetection) << "; gradient "
+         << surfaceDetectionChoices().describe(s, s.surfaceDetection) << ", pressure "
+         << surfacePressureChoices().describe(s, s.surfacePressure) << "; gradient "
          << pressureGradientChoices().describe(s, s.pressureGradient) << "; pressure Laplacian "
          << pressureLaplacianChoices().describe(s, s.pressureLaplacian) << "\n"
          << "     negative pressure " << (s.clampNegativePressure ? "clamped to 0" : "kept")

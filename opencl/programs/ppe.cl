@@ -1,10 +1,35 @@
 /* The pressure equation in CSR, one row per particle
  * (formulas/PressureEquation.h: the rows and their rules):
- * rowCounts -> exclusive scan (row starts, host side) -> fillRows, then the
+ * [surfacePressure ->] rowCounts -> exclusive scan (row starts, host side) -> fillRows, then the
  * rows cut off from every surface particle get their diagonal multiplied
  * (seedReached, spreadReached until nothing changes, doubleUnreached).
  * Columns come out ascending: neighbours are visited in cell order and the
  * arrays are sorted by cell. */
+
+#if SURFACE_PRESSURE == MPS_SURFACE_PRESSURE_EXTRAPOLATED
+/* The surface particles' values (formulas/SurfacePressure.h) from the last
+ * step's pressure p; 0 off the surface. */
+__kernel void surfacePressure(const int count, __global const REAL* x, __global const REAL* y,
+                              __global const REAL* z, __global const int* type, __global const int* surface,
+                              GRID_PARAMS, const REAL reGradient, const REAL distance, __global const REAL* p,
+                              __global REAL* value) {
+    const int i = get_global_id(0);
+    if (i >= count) return;
+    REAL v = 0;
+    if (surface[i] && type[i] == MPS_FLUID) {
+        const REAL xi = x[i], yi = y[i], zi = z[i], pi = p[i], re2 = reGradient * reGradient;
+        mps_surface_sum sum = mps_surface_sum_zero();
+        FOR_EACH_NEIGHBOUR(xi, yi, zi, j)
+            if (j == i || !mps_gradient_takes(type[j], surface[j])) continue;
+            const REAL dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
+            const REAL r2 = dx * dx + dy * dy + dz * dz;
+            if (r2 < re2) mps_surface_pressure_add(&sum, KERNEL, reGradient, r2, dx, dy, dz, pi, p[j]);
+        END_EACH_NEIGHBOUR
+        v = mps_surface_pressure(type[i], DIM, distance, sum);
+    }
+    value[i] = v;
+}
+#endif
 
 __kernel void rowCounts(const int count, __global const REAL* x, __global const REAL* y,
                         __global const REAL* z, __global const int* type, __global const int* surface,
@@ -29,7 +54,8 @@ __kernel void fillRows(const int count, __global const REAL* x, __global const R
                        const REAL coefficient, /* MpsModel::pressureLaplacianCoefficient */
                        __global const REAL* source, __global const int* rowStart, __global int* column,
                        __global REAL* value, __global int* diagonalAt, __global REAL* rhs,
-                       __global int* equationRow) {
+                       __global int* equationRow,
+                       __global const REAL* surfaceValue) { /* surfacePressure's, read where it extrapolates */
     const int i = get_global_id(0);
     if (i >= count) return;
     int e = rowStart[i];
@@ -37,12 +63,16 @@ __kernel void fillRows(const int count, __global const REAL* x, __global const R
         column[e] = i;
         value[e] = 1;
         diagonalAt[i] = e;
+#if SURFACE_PRESSURE == MPS_SURFACE_PRESSURE_EXTRAPOLATED
+        rhs[i] = mps_has_pressure(type[i]) ? surfaceValue[i] : 0;
+#else
         rhs[i] = 0;
+#endif
         equationRow[i] = 0;
         return;
     }
     const REAL xi = x[i], yi = y[i], zi = z[i], re2 = reLaplacian * reLaplacian;
-    mps_acc diagonal = 0;
+    mps_acc diagonal = 0, known = 0; /* known: sum of c w_ij p_s,j over the surface neighbours */
     int diagonalEntry = -1;
     FOR_EACH_NEIGHBOUR(xi, yi, zi, j)
         if (j == i) {
@@ -59,11 +89,15 @@ __kernel void fillRows(const int count, __global const REAL* x, __global const R
             column[e] = j;
             value[e++] = -a;
         }
+#if SURFACE_PRESSURE == MPS_SURFACE_PRESSURE_EXTRAPOLATED
+        else
+            known += a * surfaceValue[j];
+#endif
     END_EACH_NEIGHBOUR
     column[diagonalEntry] = i;
     diagonalAt[i] = diagonalEntry;
     equationRow[i] = 1;
-    REAL b = -source[i];
+    REAL b = (REAL)(-source[i] + known);
     mps_close_row(&diagonal, &b);
     rhs[i] = b;
     value[diagonalEntry] = (REAL)diagonal;

@@ -114,27 +114,33 @@ TEST(RunOutput, WaterAtRestOnTheFloorIsPushedUpByPressure) {
 
 // With a fixed step, a run stopped at an end time that is a whole number of
 // steps away (up to rounding) and resumed takes exactly the same steps.
+// Bit for bit, with the seed's surface and with surfacePressure extrapolated,
+// whose surface values come from the last step's pressure (in the restart).
 TEST(RunOutput, FixedStepRestartIsExact) {
-    auto files = test::smallCase2D();
-    const auto control = [](double end) {
-        return "startFrom latestTime;\nendTime " + std::to_string(end) +
-               ";\ndeltaT 3e-4;\nwriteControl timeStep;\nwriteInterval 7;\nbackend { type cpu; }\n";
-    };
-    files["system/controlDict"] = control(0.0069);  // 23 steps
-    auto whole = test::writeCase("restart-fixed-whole", files);
-    ASSERT_EQ(run(whole), Success);
-    files["system/controlDict"] = control(0.0021);  // 7 steps, then on to 23
-    auto split = test::writeCase("restart-fixed-split", files);
-    ASSERT_EQ(run(split), Success);
-    std::ofstream(split / "system/controlDict", std::ios::trunc) << control(0.0069);
-    ASSERT_EQ(run(split), Success);
-    RestartState a = readRestart(*latestRestart(whole)), b = readRestart(*latestRestart(split));
-    EXPECT_EQ(a.step, 23);
-    EXPECT_EQ(a.step, b.step);
-    EXPECT_EQ(a.time, b.time);
-    for (std::size_t i = 0; i < a.particles.size(); ++i) {  // bit for bit
-        ASSERT_EQ(a.particles.y[i], b.particles.y[i]);
-        ASSERT_EQ(a.particles.p[i], b.particles.p[i]);
+    for (const std::string surface : {"zero", "extrapolated"}) {
+        SCOPED_TRACE(surface);
+        auto files = test::smallCase2D();
+        files["system/mpsSchemes"] += "surfacePressure { type " + surface + "; }\n";
+        const auto control = [](double end) {
+            return "startFrom latestTime;\nendTime " + std::to_string(end) +
+                   ";\ndeltaT 3e-4;\nwriteControl timeStep;\nwriteInterval 7;\nbackend { type cpu; }\n";
+        };
+        files["system/controlDict"] = control(0.0069);  // 23 steps
+        auto whole = test::writeCase("restart-fixed-whole-" + surface, files);
+        ASSERT_EQ(run(whole), Success);
+        files["system/controlDict"] = control(0.0021);  // 7 steps, then on to 23
+        auto split = test::writeCase("restart-fixed-split-" + surface, files);
+        ASSERT_EQ(run(split), Success);
+        std::ofstream(split / "system/controlDict", std::ios::trunc) << control(0.0069);
+        ASSERT_EQ(run(split), Success);
+        RestartState a = readRestart(*latestRestart(whole)), b = readRestart(*latestRestart(split));
+        EXPECT_EQ(a.step, 23);
+        EXPECT_EQ(a.step, b.step);
+        EXPECT_EQ(a.time, b.time);
+        for (std::size_t i = 0; i < a.particles.size(); ++i) {  // bit for bit
+            ASSERT_EQ(a.particles.y[i], b.particles.y[i]);
+            ASSERT_EQ(a.particles.p[i], b.particles.p[i]);
+        }
     }
 }
 

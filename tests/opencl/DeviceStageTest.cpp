@@ -362,6 +362,32 @@ TEST(DeviceStage, PressureRowsMatchTheReference) {
         }
 }
 
+// surfacePressure extrapolated: the surface rows' values from the shaken
+// pressure (formulas/SurfacePressure.h), and the interior rows' right sides
+// that take them in, as the reference has them.
+TEST(DeviceStage, SurfacePressureMatchesTheReference) {
+    for (int dims : {2, 3})
+        for (const Precision& precision : precisions) {
+            SCOPED_TRACE(std::to_string(dims) + "D, " + precision.name);
+            const auto [want, got] =
+                assembledOnBoth(shakenTank(dims, "surfacePressure { type extrapolated; }\n"), precision.name);
+            ASSERT_EQ(got.inEquation, want.inEquation);
+            double largest[2] = {0, 0};  // of the surface values and of the other rows' right sides
+            for (std::size_t i = 0; i < want.rows(); ++i)
+                largest[want.inEquation[i]] = std::max(largest[want.inEquation[i]], std::fabs(want.rhs[i]));
+            EXPECT_GT(largest[0], 10.0);  // Pa: the surface takes values
+            double differs[2] = {0, 0};
+            for (std::size_t i = 0; i < want.rows(); ++i) {
+                const int in = want.inEquation[i];
+                ASSERT_NEAR(got.rhs[i], want.rhs[i], precision.tolerance * largest[in]) << "row " << i;
+                differs[in] = std::max(differs[in], std::fabs(got.rhs[i] - want.rhs[i]) / largest[in]);
+            }
+            std::printf("surface pressure: largest difference %.2e of the largest value, %.2e of the largest "
+                        "right side\n",
+                        differs[0], differs[1]);
+        }
+}
+
 TEST(DeviceStage, PressureCorrectionMatchesTheReference) {
     for (int dims : {2, 3})
         for (const std::string& gradient : pressureGradientChoices().keywords())

@@ -13,6 +13,7 @@
 #include "case/choices/PressureLaplacianChoices.hpp"
 #include "case/choices/PressureSourceChoices.hpp"
 #include "case/choices/ShiftingChoices.hpp"
+#include "case/choices/SurfacePressureChoices.hpp"
 #include "case/choices/SurfaceDetectionChoices.hpp"
 #include "mps/MpsModel.hpp"
 
@@ -55,6 +56,8 @@ TEST(ChoiceTables, TheReaderAndTheModelTakeEveryKeywordOfATable) {
     }
     for (const std::string& k : surfaceDetectionChoices().keywords())
         EXPECT_EQ(schemesFrom("surfaceDetection { type " + k + "; }\n").surfaceDetection, k);
+    for (const std::string& k : surfacePressureChoices().keywords())
+        EXPECT_EQ(schemesFrom("surfacePressure { type " + k + "; }\n").surfacePressure, k);
     for (const std::string& k : pressureSourceChoices().keywords())
         EXPECT_EQ(schemesFrom("pressureSource { type " + k + "; }\n").pressureSource, k);
     for (const std::string& k : pressureGradientChoices().keywords())
@@ -104,6 +107,7 @@ TEST(ChoiceTables, EachChoiceSelectsItsOwnFormula) {
     expectDistinct(pressureSourceChoices());
     expectDistinct(pressureGradientChoices());
     expectDistinct(shiftingChoices());
+    expectDistinct(surfacePressureChoices());
     expectDistinct(pressureLaplacianChoices());
     EXPECT_EQ(surfaceDetectionChoices().buildOption(SurfaceDetectionType::Asymmetry),
               "-DSURFACE_DETECTION=MPS_SURFACE_ASYMMETRY");

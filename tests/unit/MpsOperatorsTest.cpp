@@ -231,7 +231,7 @@ TEST(MpsOperators, ThePressureEquationsLaplacianOfAQuadraticFieldIsExactOnTheLat
                 std::vector<std::int32_t> surface(b.p.size(), 0);  // one face, out of the centre's reach
                 for (std::size_t j = 0; j < b.p.size(); ++j) surface[j] = b.p.x[j] < 0.5 * b.l0;
                 PressureSystem sys;
-                assemblePressureEquation(b.k, b.list, b.p, surface, std::vector<double>(b.p.size(), 0), sys);
+                assemblePressureEquation(b.k, b.list, b.p, surface, std::vector<double>(b.p.size(), 0), {}, sys);
                 const std::size_t i = b.centre();
                 double lap = 0, nearest = 0, diagonal = 0;  // -(A phi)_i, and two entries of the row
                 for (int e = sys.rowStart[i]; e < sys.rowStart[i + 1]; ++e) {

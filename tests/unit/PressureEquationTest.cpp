@@ -51,7 +51,7 @@ struct Column {
         list.build(cells, p, k.model.largestRadius());
         numberDensityAndSurface(k, list, p, n, p.surface);
         pressureSource(k, list, p, n, 1e-3, source);
-        assemblePressureEquation(k, list, p, p.surface, source, system);
+        assemblePressureEquation(k, list, p, p.surface, source, {}, system);
     }
 
     double entry(std::size_t i, std::size_t j) const {
@@ -137,10 +137,10 @@ TEST(PressureEquation, RowsCutOffFromTheSurfaceGetADoubledDiagonal) {
     std::vector<double> source(p.size(), 1.0);
     const NeighbourList list = neighboursOf(p, k);
     PressureSystem system;
-    assemblePressureEquation(k, list, p, surface, source, system);
+    assemblePressureEquation(k, list, p, surface, source, {}, system);
     EXPECT_EQ(system.unconnectedRows, p.size());
     surface[0] = 1;  // one Dirichlet particle connects them all
-    assemblePressureEquation(k, list, p, surface, source, system);
+    assemblePressureEquation(k, list, p, surface, source, {}, system);
     EXPECT_EQ(system.unconnectedRows, 0u);
 }
 

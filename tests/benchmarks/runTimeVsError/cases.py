@@ -6,7 +6,8 @@ and the targets they must meet, and the grids of settings it is run over.
 A grid is a list of (label, changes) pairs: the changes from the settings
 the grid is made around (keys: spacing, precision, solver, preconditioner,
 tolerance, collision, viscosity, surface, kernel, laplacian, gradient,
-shifting, source, laplacianModel, numberDensityRadius, gradientRadius),
+shifting, source, laplacianModel, numberDensityRadius, gradientRadius,
+surfacePressure),
 and the label
 that names the point in the plots. "precision" is ignored on the cpu
 reference, which is always double. A case's "around" are the settings its
@@ -57,7 +58,8 @@ KHAYYER_GOTOH = [
 def seed_schemes(**case):
     """The seed's models with Jacobi, as every tutorial had them, and the case's own settings."""
     return {"preconditioner": "Jacobi", "collision": True, "surface": "asymmetry", "kernel": "improved",
-            "laplacian": 3.1, "numberDensityRadius": 2.1, "gradientRadius": 2.1, "viscosity": True, **case}
+            "laplacian": 3.1, "numberDensityRadius": 2.1, "gradientRadius": 2.1, "viscosity": True,
+            "surfacePressure": "zero", **case}
 
 
 # The tutorial's default since issue 10 with the corrected gradient and shifting.
@@ -94,6 +96,11 @@ CASES = {
             # With the old default and the tutorial's, for a machine the grid has not run on.
             "radii": [("old default", {}), ("laplacian 2.1, tolerance 1e-4", {"laplacian": 2.1, "tolerance": 1e-4})]
             + RADII,
+            # p = 0 at the water's top instead of the surface particles' centres (formulas/SurfacePressure.h).
+            "surfacePressure": [("old default", {}), ("extrapolated surface", {"surfacePressure": "extrapolated"}),
+                                ("radii 3.5, tolerance 1e-4", radii(3.5, tolerance=1e-4)),
+                                ("radii 3.5, tolerance 1e-4, extrapolated surface",
+                                 radii(3.5, tolerance=1e-4, surfacePressure="extrapolated"))],
             # The driver's own test: two cheap points, a few hundred steps.
             "smoke": [("spacing 0.01", {"spacing": 0.01}),
                       ("spacing 0.01, tolerance 1e-4", {"spacing": 0.01, "tolerance": 1e-4})],
@@ -119,6 +126,10 @@ CASES = {
             # With the old default and the tutorial's (tolerance 1e-3), for a machine the grid has not run on.
             "radii": [("old default", {}), ("tolerance 0.001", {"tolerance": 1e-3})] + RADII
             + [("radii 3.5, tolerance 1e-3", radii(3.5, tolerance=1e-3))],
+            "surfacePressure": [("old default", {}), ("extrapolated surface", {"surfacePressure": "extrapolated"}),
+                                ("radii 3.5, tolerance 1e-3", radii(3.5, tolerance=1e-3)),
+                                ("radii 3.5, tolerance 1e-3, extrapolated surface",
+                                 radii(3.5, tolerance=1e-3, surfacePressure="extrapolated"))],
         },
     },
     # SPHERIC Test 2 (Kleefsman et al. 2005): P1 on the box, H2 and H4, to 0.65 s (0.2 s past the impact).
