@@ -1,7 +1,9 @@
-// hydrostaticTank2D: still water 0.2 m deep in a 0.4 m wide tank. After the
-// first 0.1 s the mean pressure at each probe must be within 3 % of
-// rho g (h - y), no fluid particle may leave the tank, and the spurious
-// velocities of the MPS free surface must stay bounded.
+// hydrostaticTank2D: still water 0.2 m deep in a 0.4 m wide tank, and a
+// tank of another size. After the first 0.1 s the mean pressure at each
+// probe must be within 0.5 % of rho g (h - y) (issue 11's target; p = 0 at
+// the water's top, surfacePressure extrapolated), its noise below 3 %, no
+// fluid particle may leave the tank, and the spurious velocities of the MPS
+// free surface must stay bounded.
 
 #include <gtest/gtest.h>
 
@@ -38,11 +40,12 @@ TEST_P(HydrostaticTank2D, ProbesGiveTheHydrostaticPressure) {
             "  probe at y = %.4f m: mean %.1f Pa, expected %.1f Pa (%+.2f %%), range %.1f .. %.1f Pa, noise "
             "%.3f\n",
             p.height, p.mean, p.expected, 100 * (p.mean / p.expected - 1), p.lowest, p.highest, p.noise);
-        EXPECT_NEAR(p.mean, p.expected, 0.03 * p.expected) << "probe " << k;
+        EXPECT_NEAR(p.mean, p.expected, 0.005 * p.expected) << "probe " << k;
+        EXPECT_LT(p.noise, 0.03) << "probe " << k;
     }
     // Fluid at rest; what moves is the MPS free surface, whose particles get
-    // half the support of an interior particle (p = 0 on them), and the
-    // corners where it meets the walls: 0.094 m/s by 0.5 s in this run.
+    // half the support of an interior particle, and the corners where it
+    // meets the walls: 0.105 m/s by 0.5 s in this run.
     // The bound is 0.2 m/s, 14 % of the shallow-water wave speed sqrt(g h) = 1.4 m/s.
     EXPECT_LT(h.largestSpeed, 0.2);
 }
@@ -60,7 +63,8 @@ TEST_P(HydrostaticTank2D, ProbesGiveTheHydrostaticPressure) {
 TEST_P(HydrostaticTank2D, TheCorrectedGradientWithShiftingIsQuieter) {
     const TutorialRun run = runTutorial("hydrostaticTank2D", GetParam(), "",
                                         "radii { numberDensity 2.1; gradient 2.1; laplacian 2.1; }\n"
-                                        "pressureGradient { type corrected; }\nshifting { type fickian; }\n");
+                                        "pressureGradient { type corrected; }\nshifting { type fickian; }\n"
+                                        "surfacePressure { type zero; }\n");
     ASSERT_EQ(run.status, 0) << run.log.substr(run.log.size() > 3000 ? run.log.size() - 3000 : 0);
     const metrics::Hydrostatic h =
         metrics::compareWithHydrostatic(run, "bottomPressure", metrics::hydrostaticSettling);
@@ -77,6 +81,45 @@ TEST_P(HydrostaticTank2D, TheCorrectedGradientWithShiftingIsQuieter) {
         EXPECT_LT(p.noise, 0.008) << "probe " << k;
     }
     EXPECT_LT(h.largestSpeed, 0.2);
+}
+
+// A still tank of another size than the tutorial's, written from the
+// contract with the tutorial's schemes: 0.25 m of water in a 0.6 m wide
+// tank at l0 = 0.01 m (half the tutorial's resolution) and dt = 4e-4 s, to
+// 2 s. The two deeper probes meet issue 11's 0.5 %; the upper one, 5 l0
+// under the water's top, where the disorder of the surface rows reaches,
+// does not: -0.13 % here, but -1.3 % and std/mean 0.031 over 5-10 s
+// (tests/benchmarks/RESULTS.md, issue 11's surface pressure), so its
+// bounds are 2 % and 0.08 (0.048 over this window, its first settling).
+TEST_P(HydrostaticTank2D, AStillTankOfAnotherSizeKeepsItsPressure) {
+    const TutorialRun run = runTutorial(
+        "hydrostaticTank2D", GetParam(),
+        "deltaT 4e-4;\nendTime 2;\nwriteInterval 1000;\n"
+        "functions { bottomPressure { type probes; fields (p); "
+        "probeLocations ((0.3 0.02 0) (0.15 0.1 0) (0.3 0.2 0)); } }\n",
+        "",
+        "spacing 0.01;\nregions { water { type fluid; shape box; min (0 0); max (0.6 0.25); }\n"
+        "tank { type wall; shape container; min (0 0); max (0.6 0.35); wallLayers 2; dummyLayers 2; } }\n");
+    ASSERT_EQ(run.status, 0) << run.log.substr(run.log.size() > 3000 ? run.log.size() - 3000 : 0);
+    const metrics::Hydrostatic h =
+        metrics::compareWithHydrostatic(run, "bottomPressure", metrics::hydrostaticSettling);
+    EXPECT_EQ(h.outside, 0u);
+    EXPECT_NEAR(h.depth, 0.25, 1e-12);
+    EXPECT_NEAR(run.states.back().time, 2, 1e-9);
+    ASSERT_EQ(h.probes.size(), 3u);
+    ASSERT_GT(h.samples, 4000);
+    std::printf("still tank 0.6 x 0.25 m at l0 = 0.01 m on %s, t in [0.1, 2] s; largest fluid speed %.4f m/s\n",
+                run.backend.c_str(), h.largestSpeed);
+    const double meanBound[3] = {0.005, 0.005, 0.02}, noiseBound[3] = {0.03, 0.03, 0.08};
+    for (std::size_t k = 0; k < h.probes.size(); ++k) {
+        const metrics::ProbeStatistics& p = h.probes[k];
+        std::printf("  probe at y = %.4f m: mean %.1f Pa, expected %.1f Pa (%+.2f %%), noise %.4f\n", p.height,
+                    p.mean, p.expected, 100 * (p.mean / p.expected - 1), p.noise);
+        EXPECT_NEAR(p.mean, p.expected, meanBound[k] * p.expected) << "probe " << k;
+        EXPECT_LT(p.noise, noiseBound[k]) << "probe " << k;
+    }
+    // 0.21-0.22 m/s by 2 s (0.25 by 10 s), 14 % of sqrt(g h) = 1.57 m/s: the corners, as in the tutorial.
+    EXPECT_LT(h.largestSpeed, 0.3);
 }
 
 INSTANTIATE_TEST_SUITE_P(OnEveryBackend, HydrostaticTank2D, testing::ValuesIn(validationBackends()),
