@@ -81,6 +81,7 @@ class DevicePressureEquation {
         }
         program_.fill(flag_, cl_int(0), 1);
         program_.run("doubleUnreached", count_, n(), reached_, diagonalAt_, csr.value, flag_);
+        if (m.extrapolatesSurface()) program_.run("takeDirichletValues", count_, n(), equationRow_, rhs, s.real[P]);
     }
 
     // The system as the cpu reference has it: rows and columns by host index, columns ascending.

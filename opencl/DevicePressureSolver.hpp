@@ -39,7 +39,7 @@ class DevicePressureSolver {
         scalars_ = program.buffer<Acc>(S_COUNT);
     }
 
-    // `xOut` holds the initial guess (zero on p = 0 rows) and receives the solution.
+    // `xOut` holds the initial guess and receives the solution.
     PressureSolveReport solve(const DeviceCsr& A, const cl::Buffer& bIn, cl::Buffer& xOut) {
         const cl_int n = static_cast<cl_int>(n_);
         program_.run("toSolver", n_, n, bIn, b_);

@@ -104,7 +104,8 @@ class OpenClBackend : public Backend {
     }
     PressureSolveReport solvePressure() override {
         if (count_ == 0) return {};
-        // The guess is the last pressure, zero on p = 0 rows (as on the cpu).
+        // The guess is the last pressure; on the Dirichlet rows their value where surfacePressure extrapolates
+        // (DevicePressureEquation::assemble), else the last pressure there too.
         PressureSolveReport report = solver_->solve(equation_->csr, equation_->rhs, particles_->real[P]);
         report.matrixEntries = equation_->entries;
         return report;

@@ -24,7 +24,7 @@
 /* The factor on the diagonal of a row cut off from every surface particle. */
 #define MPS_UNCONNECTED_DIAGONAL_FACTOR 2
 
-/* Whether a particle's row is the Laplacian (else p = 0 there). */
+/* Whether a particle's row is the Laplacian (else a Dirichlet row: p = p_s on the surface, 0 on a dummy). */
 MPS_INLINE bool mps_in_equation(int type, int surface) { return mps_has_pressure(type) && !surface; }
 
 /* c w(r_ij) of a fluid or wall neighbour within the Laplacian radius re, by

@@ -21,9 +21,11 @@
  * Measured on still water (tests/benchmarks/RESULTS.md, issue 11's surface
  * pressure): with all three radii at 3.5 l0 (hydrostaticTank2D) the probes
  * read -0.14 to -0.51 % over 5-10 s instead of -1.1 to -2.4 %; with the
- * seed's 2.1 l0 for the gradient, whose field is 1.11 rho g steep under the
- * surface (its probes read +1.3 to +1.5 % with p = 0 at the centres), the
- * value comes out 37 Pa instead of 24.5 and the probes +3.2 to +5.1 %.
+ * seed's 2.1 l0 for the gradient (whose probes read +1.3 to +1.5 % with
+ * p = 0 at the centres: the field under the surface is steeper than rho g,
+ * 1.11 rho g over the top 2 cm) the surface particles' own gradient is
+ * steeper still, the values come out 37 Pa instead of 24.5 and the probes
+ * +3.2 to +5.1 %.
  * The previous step's pressure is taken because this step's is the unknown:
  * a uniform error in the surface values raises the whole field by as much
  * and leaves its gradient, and so the next values, unchanged, so the lag

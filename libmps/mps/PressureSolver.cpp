@@ -70,7 +70,7 @@ PressureSolveReport PressureSolver::solve(const PressureSystem& system, std::vec
     report.solved = true;
     const Eigen::Index n = static_cast<Eigen::Index>(system.rows());
     for (std::size_t i = 0; i < system.rows(); ++i)
-        if (!system.inEquation[i]) p[i] = 0;  // the guess is exact on p = 0 rows
+        if (!system.inEquation[i]) p[i] = system.rhs[i];  // the guess is exact on Dirichlet rows
     report.initialResidual = relativeResidual(system, p);
     const double target = std::max(settings_.tolerance, settings_.relTol * report.initialResidual);
     if (report.initialResidual <= target) {

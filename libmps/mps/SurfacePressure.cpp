@@ -8,8 +8,11 @@ namespace mps {
 void surfacePressure(const StepConstants& k, const NeighbourList& neighbours, const Particles& s,
                      const std::vector<std::int32_t>& surface, std::vector<double>& value) {
     const MpsModel& m = k.model;
+    if (!m.extrapolatesSurface()) {
+        value.clear();  // all 0 (assemblePressureEquation's empty case)
+        return;
+    }
     value.assign(s.size(), 0.0);
-    if (!m.extrapolatesSurface()) return;
     const int kernel = static_cast<int>(m.kernel);
     const double re = m.reGradient, re2 = re * re;
     for (std::size_t i = 0; i < s.size(); ++i) {

@@ -31,6 +31,16 @@ __kernel void surfacePressure(const int count, __global const REAL* x, __global 
 }
 #endif
 
+#if SURFACE_PRESSURE == MPS_SURFACE_PRESSURE_EXTRAPOLATED
+/* The solver's guess on the Dirichlet rows: their value, so they start solved
+ * (as the cpu reference's guess). */
+__kernel void takeDirichletValues(const int count, __global const int* equationRow, __global const REAL* rhs,
+                                  __global REAL* p) {
+    const int i = get_global_id(0);
+    if (i < count && !equationRow[i]) p[i] = rhs[i];
+}
+#endif
+
 __kernel void rowCounts(const int count, __global const REAL* x, __global const REAL* y,
                         __global const REAL* z, __global const int* type, __global const int* surface,
                         GRID_PARAMS, const REAL reLaplacian, __global int* rowCount) {

@@ -117,6 +117,7 @@ TEST(RunOutput, WaterAtRestOnTheFloorIsPushedUpByPressure) {
 // Bit for bit, with the seed's surface and with surfacePressure extrapolated,
 // whose surface values come from the last step's pressure (in the restart).
 TEST(RunOutput, FixedStepRestartIsExact) {
+    std::vector<std::vector<double>> pressures;  // of each surface choice's whole run
     for (const std::string surface : {"zero", "extrapolated"}) {
         SCOPED_TRACE(surface);
         auto files = test::smallCase2D();
@@ -141,7 +142,13 @@ TEST(RunOutput, FixedStepRestartIsExact) {
             ASSERT_EQ(a.particles.y[i], b.particles.y[i]);
             ASSERT_EQ(a.particles.p[i], b.particles.p[i]);
         }
+        pressures.push_back(a.particles.p);
     }
+    // The choice is taken: the surface values raise the pressure everywhere below.
+    ASSERT_EQ(pressures[0].size(), pressures[1].size());
+    double raised = 0;
+    for (std::size_t i = 0; i < pressures[0].size(); ++i) raised += pressures[1][i] - pressures[0][i];
+    EXPECT_GT(raised / pressures[0].size(), 1.0);  // Pa, on average
 }
 
 TEST(RunOutput, RestartContinuesExactlyWhereTheFirstRunStopped) {

@@ -120,7 +120,7 @@ TEST(SurfacePressure, ADisorderedSurfaceTakesTheExactGradientAlongItsNormal) {
     }
 }
 
-TEST(SurfacePressure, ZeroUnlessExtrapolatedAndOnWallsSplashesAndOutwardRise) {
+TEST(SurfacePressure, ZeroUnlessExtrapolatedAndOnWallsSplashesAnOutwardRiseAndBelowZero) {
     Water seed(2, 15, 0, SchemeSettings{});
     std::vector<double> value;
     surfacePressure(seed.k, seed.list, seed.p, seed.p.surface, value);
@@ -132,6 +132,15 @@ TEST(SurfacePressure, ZeroUnlessExtrapolatedAndOnWallsSplashesAndOutwardRise) {
     surfacePressure(rising.k, rising.list, rising.p, rising.p.surface, value);
     for (std::size_t i = 0; i < value.size(); ++i)
         if (rising.topAwayFromTheSides(i)) {
+            EXPECT_EQ(value[i], 0.0);
+        }
+
+    // Still water with every neighbour below 0 (offset -1000 Pa): the value, rho g l0/2 alone, is more than the
+    // highest neighbour's and is cut to it (0: no new maximum).
+    Water below(2, 15, -1000);
+    surfacePressure(below.k, below.list, below.p, below.p.surface, value);
+    for (std::size_t i = 0; i < value.size(); ++i)
+        if (below.topAwayFromTheSides(i)) {
             EXPECT_EQ(value[i], 0.0);
         }
 

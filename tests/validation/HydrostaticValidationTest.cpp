@@ -88,9 +88,9 @@ TEST_P(HydrostaticTank2D, TheCorrectedGradientWithShiftingIsQuieter) {
 // tank at l0 = 0.01 m (half the tutorial's resolution) and dt = 4e-4 s, to
 // 2 s. The two deeper probes meet issue 11's 0.5 %; the upper one, 5 l0
 // under the water's top, where the disorder of the surface rows reaches,
-// does not: -0.13 % here, but -1.3 % and std/mean 0.031 over 5-10 s
+// does not: -0.26 to -0.29 % here, but -1.3 % and std/mean 0.031 over 5-10 s
 // (tests/benchmarks/RESULTS.md, issue 11's surface pressure), so its
-// bounds are 2 % and 0.08 (0.048 over this window, its first settling).
+// bounds are 2 % and 0.08 (0.045-0.051 over this window, its first settling).
 TEST_P(HydrostaticTank2D, AStillTankOfAnotherSizeKeepsItsPressure) {
     const TutorialRun run = runTutorial(
         "hydrostaticTank2D", GetParam(),
@@ -118,7 +118,7 @@ TEST_P(HydrostaticTank2D, AStillTankOfAnotherSizeKeepsItsPressure) {
         EXPECT_NEAR(p.mean, p.expected, meanBound[k] * p.expected) << "probe " << k;
         EXPECT_LT(p.noise, noiseBound[k]) << "probe " << k;
     }
-    // 0.21-0.22 m/s by 2 s (0.25 by 10 s), 14 % of sqrt(g h) = 1.57 m/s: the corners, as in the tutorial.
+    // 0.20-0.21 m/s by 2 s (0.25 by 10 s), 14 % of sqrt(g h) = 1.57 m/s: the corners, as in the tutorial.
     EXPECT_LT(h.largestSpeed, 0.3);
 }
 
