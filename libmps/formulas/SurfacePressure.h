@@ -37,7 +37,7 @@
 #ifndef __OPENCL_VERSION__
 #include "formulas/ParticleTypes.h"
 #include "formulas/PressureGradient.h"
-#include "formulas/Weight.h"
+#include "formulas/SurfaceDetection.h"
 #endif
 
 #define MPS_SURFACE_PRESSURE_ZERO 0
@@ -46,16 +46,17 @@
 /* The sums of one surface particle i over its neighbours within the
  * gradient radius that the gradient takes (mps_gradient_takes). */
 typedef struct {
-    mps_acc gradient[3]; /* sum (p_j - p_i) r_ij / r_ij^2 W */
-    mps_acc m[6];        /* the corrective matrix, PressureGradient.h */
-    mps_acc F[3];        /* sum (r_i - r_j) / r_ij W: outward */
-    mps_real highest;    /* the highest p_j */
+    mps_acc gradient[3];       /* sum (p_j - p_i) r_ij / r_ij^2 W */
+    mps_acc m[6];              /* the corrective matrix, PressureGradient.h */
+    mps_density_sum asymmetry; /* its F, sum (r_i - r_j) / r_ij W, is outward (SurfaceDetection.h) */
+    mps_real highest;          /* the highest p_j */
 } mps_surface_sum;
 
 MPS_INLINE mps_surface_sum mps_surface_sum_zero(void) {
     mps_surface_sum s;
-    for (int a = 0; a < 3; ++a) s.gradient[a] = s.F[a] = 0;
+    for (int a = 0; a < 3; ++a) s.gradient[a] = s.asymmetry.F[a] = 0;
     for (int a = 0; a < 6; ++a) s.m[a] = 0;
+    s.asymmetry.n = 0;
     s.highest = 0;
     return s;
 }
@@ -64,22 +65,20 @@ MPS_INLINE mps_surface_sum mps_surface_sum_zero(void) {
 MPS_INLINE void mps_surface_pressure_add(mps_surface_sum* s, int kernelType, mps_real re, mps_real r2,
                                          mps_real dx, mps_real dy, mps_real dz, mps_real pi, mps_real pj) {
     if (r2 <= 0) return;
-    const mps_real r = sqrt(r2), w = mps_weight(kernelType, r, re);
     mps_gradient_add(s->gradient, kernelType, re, r2, dx, dy, dz, pj, pi);
     mps_correction_add(s->m, kernelType, re, r2, dx, dy, dz);
-    s->F[0] -= dx / r * w;
-    s->F[1] -= dy / r * w;
-    s->F[2] -= dz / r * w;
+    mps_density_add(&s->asymmetry, kernelType, re, r2, -dx, -dy, -dz);
     if (pj > s->highest) s->highest = pj;
 }
 
 /* The finish: the value of a surface particle of `type`, d = distance l0 in metres. */
 MPS_INLINE mps_real mps_surface_pressure(int type, int dimensions, mps_real d, mps_surface_sum s) {
     if (type != MPS_FLUID) return 0;
-    const mps_acc F2 = s.F[0] * s.F[0] + s.F[1] * s.F[1] + s.F[2] * s.F[2];
+    const mps_acc* F = s.asymmetry.F;
+    const mps_acc F2 = F[0] * F[0] + F[1] * F[1] + F[2] * F[2];
     mps_real g[3];
     if (!(F2 > 0) || !mps_solve_correction(dimensions, s.m, s.gradient, g)) return 0;
-    const mps_real normalDerivative = (mps_real)((g[0] * s.F[0] + g[1] * s.F[1] + g[2] * s.F[2]) / sqrt(F2));
+    const mps_real normalDerivative = (mps_real)((g[0] * F[0] + g[1] * F[1] + g[2] * F[2]) / sqrt(F2));
     const mps_real p = -d * normalDerivative;
     return p < 0 ? 0 : (p > s.highest ? s.highest : p);
 }

@@ -76,7 +76,7 @@ void assemblePressureEquation(const StepConstants& k, const NeighbourList& neigh
         sys.inEquation[i] = inEquation ? 1 : 0;
         row.clear();
         double diagonal = 1;
-        sys.rhs[i] = mps_has_pressure(s.type[i]) ? known(i) : 0;
+        sys.rhs[i] = known(i);  // 0 but on a surface fluid particle
         if (inEquation) {
             diagonal = 0;
             sys.rhs[i] = -source[i];

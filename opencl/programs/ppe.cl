@@ -29,9 +29,7 @@ __kernel void surfacePressure(const int count, __global const REAL* x, __global 
     }
     value[i] = v;
 }
-#endif
 
-#if SURFACE_PRESSURE == MPS_SURFACE_PRESSURE_EXTRAPOLATED
 /* The solver's guess on the Dirichlet rows: their value, so they start solved
  * (as the cpu reference's guess). */
 __kernel void takeDirichletValues(const int count, __global const int* equationRow, __global const REAL* rhs,
@@ -74,7 +72,7 @@ __kernel void fillRows(const int count, __global const REAL* x, __global const R
         value[e] = 1;
         diagonalAt[i] = e;
 #if SURFACE_PRESSURE == MPS_SURFACE_PRESSURE_EXTRAPOLATED
-        rhs[i] = mps_has_pressure(type[i]) ? surfaceValue[i] : 0;
+        rhs[i] = surfaceValue[i]; /* 0 but on a surface fluid particle */
 #else
         rhs[i] = 0;
 #endif
