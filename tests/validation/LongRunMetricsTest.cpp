@@ -1,8 +1,12 @@
 // The long-run metric (metrics/LongRunMetrics.hpp) on two states made by hand:
-// lost particles, the mean n*/n0 of the fluid and of its interior.
+// lost particles, the mean n*/n0 of the fluid and of its interior; and what
+// the metrics say of a run folder that kept no states or no log.
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "metrics/DamBreak2DMetrics.hpp"
 #include "metrics/LongRunMetrics.hpp"
 
 using namespace mps;
@@ -39,4 +43,17 @@ TEST(LongRunMetrics, CountsTheLostFluidAndTheDriftOfItsDensity) {
     EXPECT_EQ(r.steps, 1000);
     run.states.resize(1);
     EXPECT_THROW(measureLongRun(run), std::runtime_error);
+}
+
+// A case folder copied back without its restart states or its log (the first
+// GPU runs of issue 10 were) has no front and no speed: an error and NaN, not
+// the zeros that read as a perfect result.
+TEST(CaseMetrics, ARunWithoutStatesOrStepsHasNoFrontAndNoSpeed) {
+    CaseOutput run;
+    run.dir = "some/damBreak2D";
+    run.states.push_back(state(0, {1, 1}, {0, 0}));
+    EXPECT_THROW(compareWithMartinMoyce(run), std::runtime_error);
+    EXPECT_TRUE(std::isnan(largestFluidSpeed("")));
+    EXPECT_TRUE(std::isnan(largestFluidSpeed("Time = 0\n\nEnd\n")));
+    EXPECT_DOUBLE_EQ(largestFluidSpeed("Co = 0.1  (max fluid speed 0.5 m/s)\nCo = 0.2  (max fluid speed 0.25 m/s)\n"), 0.5);
 }

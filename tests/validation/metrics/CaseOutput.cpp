@@ -87,10 +87,13 @@ Series readSeries(const fs::path& dir, const std::string& name, const std::strin
 
 double largestFluidSpeed(const std::string& log) {
     double fastest = 0;
+    bool stepped = false;
     const std::regex speed(R"(max fluid speed ([0-9.eE+-]+|inf|nan) m/s)");
-    for (auto it = std::sregex_iterator(log.begin(), log.end(), speed); it != std::sregex_iterator(); ++it)
+    for (auto it = std::sregex_iterator(log.begin(), log.end(), speed); it != std::sregex_iterator(); ++it) {
         fastest = std::max(fastest, std::stod((*it)[1]));
-    return fastest;
+        stepped = true;
+    }
+    return stepped ? fastest : NAN;  // a log without steps says nothing about the speed: not 0 m/s
 }
 
 const RegionSettings& fluidRegion(const Case& c) {

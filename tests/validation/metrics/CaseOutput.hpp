@@ -31,7 +31,7 @@ struct Series {
 // postProcessing/<name>/<t0>/<field>, the start folders of a restarted run joined in time.
 Series readSeries(const std::filesystem::path& dir, const std::string& name, const std::string& field);
 
-// The fastest fluid speed of any step, from the log's "max fluid speed" lines (0 where there are none).
+// The fastest fluid speed of any step, from the log's "max fluid speed" lines (NaN where there are none).
 double largestFluidSpeed(const std::string& log);
 
 // The fluid region of the case: the first region of type fluid.

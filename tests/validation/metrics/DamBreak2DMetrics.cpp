@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "formulas/ParticleTypes.h"
 
@@ -35,6 +36,10 @@ double columnHeight(const Particles& p, double l0) {
 
 MartinMoyce compareWithMartinMoyce(const CaseOutput& run) {
     constexpr double g = 9.81;
+    // The front and the column are read from the restart states: without them there is nothing to compare.
+    if (run.states.size() < 2)
+        throw std::runtime_error("the dam break's front and height need two restart states or more in " +
+                                 (run.dir / "restart").string());
     const RegionSettings& water = fluidRegion(run.c);
     MartinMoyce m;
     m.a = water.max[0] - water.min[0];
@@ -43,7 +48,6 @@ MartinMoyce compareWithMartinMoyce(const CaseOutput& run) {
         m.front.emplace_back(s.time * std::sqrt(2 * g / m.a), frontPosition(s.particles, m.l0) / m.a);
         m.height.emplace_back(s.time * std::sqrt(g / m.a), columnHeight(s.particles, m.l0) / (2 * m.a));
     }
-    if (m.front.empty()) return m;
     const auto table2 = readValidationTable("mm1952_n2_2_front_table2.csv");
     const auto table6 = readValidationTable("mm1952_n2_2_height_table6.csv");
     const double tauEnd = m.height.back().first;
