@@ -31,10 +31,13 @@ L, W, G = 0.79, 0.48, 9.81
 
 
 def series(case, name):
+    """postProcessing/<name>/<t0>/elevation over every start time of a restarted run, later starts replacing the overlap."""
     folder = os.path.join(case, "postProcessing", name)
-    start = sorted(os.listdir(folder), key=float)[0]
-    with open(os.path.join(folder, start, "elevation")) as f:
-        rows = [[float(w) for w in line.split()] for line in f if line.strip() and not line.startswith("#")]
+    rows = []
+    for start in sorted(os.listdir(folder), key=float):
+        rows = [r for r in rows if r[0] < float(start)]
+        with open(os.path.join(folder, start, "elevation")) as f:
+            rows += [[float(w) for w in line.split()] for line in f if line.strip() and not line.startswith("#")]
     return np.array(rows)
 
 
@@ -48,7 +51,11 @@ def locations(case, name):
 
 def depth(case):
     """The still-water depth of the generated fluid: its particles' area over L (2D), volume over L W (3D)."""
-    log = open(os.path.join(case, "log.mpsSolver")).read()
+    # Allrun's log.mpsSolver, or the first call's of tests/benchmarks/longRunsOnDevice.sh (log.mpsSolver.1).
+    logs = [f for f in ("log.mpsSolver", "log.mpsSolver.1") if os.path.isfile(os.path.join(case, f))]
+    if not logs:
+        sys.exit(f"naturalFrequency.py: no log.mpsSolver in {case}: the depth is taken from its particle count")
+    log = open(os.path.join(case, logs[0])).read()
     m = re.search(r"Particles: (\d+) fluid.*, ([23])D, spacing ([0-9.e-]+) m", log)
     dimensions = int(m.group(2))
     return int(m.group(1)) * float(m.group(3)) ** dimensions / (L if dimensions == 2 else L * W)
