@@ -148,14 +148,13 @@ INSTANTIATE_TEST_SUITE_P(OnEveryBackend, DamBreak2D, testing::ValuesIn(validatio
 
 // SPHERIC Test 2 coarse, for CI: damBreak3D at l0 = 0.04 m (9,750 fluid
 // particles, the box four particles high) to 0.55 s, just past the first
-// impact on the box (0.39 s measured). At this spacing the front arrives
-// 0.077 s late on PoCL and the cpu reference alike, with H2 and H4 within
-// 0.3 mm of each other, and the P1 peak 81 % (cpu) to 94 % (PoCL) high; the
-// bounds are
-// what a broken model fails: an impact within 0.1 s of the measured one,
-// and the water heights H2 and H4 within 0.025 m RMS of the measured ones
-// (0.020 and 0.018 m here; issue 13's target at the tutorial's spacing is
-// 0.02 m).
+// impact on the box (0.39 s measured). With the tutorial's radii (the
+// gradient over 3.1 l0) the front arrives 0.059 s late on PoCL, H2 is
+// 0.011 m RMS and H4 0.020 m; with the seed's 2.1 l0 for the gradient it
+// was 0.079 s, 0.021 and 0.018 m, and with all radii at 3.5 l0 H4 was
+// 0.044 m. The bounds fail both: an impact within 0.075 s of the measured
+// one, H2 within 0.018 m RMS and H4 within 0.025 m (issue 13's target at
+// the tutorial's spacing is 0.02 m).
 TEST(DamBreak3DCoarse, ImpactsTheBoxAndFollowsTheMeasuredHeights) {
     const std::string backend = validationBackends().back();  // opencl where built: PoCL in CI
     const TutorialRun run =
@@ -169,7 +168,7 @@ TEST(DamBreak3DCoarse, ImpactsTheBoxAndFollowsTheMeasuredHeights) {
                 s.h2.rms, s.h4.rms);
     ASSERT_FALSE(std::isnan(s.p1.impact)) << "no impact on the box";
     EXPECT_GT(delay, -0.02);
-    EXPECT_LT(delay, 0.1);
-    EXPECT_LT(s.h2.rms, 0.025);
+    EXPECT_LT(delay, 0.075);
+    EXPECT_LT(s.h2.rms, 0.018);
     EXPECT_LT(s.h4.rms, 0.025);
 }
