@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
+#include <vector>
 
 #include "TestCase.hpp"
 #include "ValidationRun.hpp"
@@ -40,8 +42,15 @@ double initialDamBreakPressure(double x, double y, double a, double H, double rh
 // (metrics/DamBreak2DMetrics.hpp), printed as a table.
 metrics::MartinMoyce compareWithMartinMoyce(const TutorialRun& run) {
     const metrics::MartinMoyce c = metrics::compareWithMartinMoyce(run);
-    for (const RestartState& s : run.states)
-        EXPECT_EQ(s.particles.size(), run.states.front().particles.size());
+    // Every particle kept while the front is compared (T <= 3, t < 0.26 s here); later the surge
+    // throws spray over the far wall's top out of the domain: at most 0.5 % of the fluid.
+    const std::size_t fluid = run.states.front().particles.count(ParticleType::Fluid);
+    for (const RestartState& s : run.states) {
+        if (s.time * std::sqrt(2 * 9.81 / c.a) <= 3.0)
+            EXPECT_EQ(s.particles.size(), run.states.front().particles.size()) << "t = " << s.time;
+        else
+            EXPECT_GE(s.particles.count(ParticleType::Fluid), fluid - fluid / 200) << "t = " << s.time;
+    }
     EXPECT_NEAR(c.front.front().second, 1.0, 1e-9);
     const auto table2 = metrics::readValidationTable("mm1952_n2_2_front_table2.csv");
     const auto table6 = metrics::readValidationTable("mm1952_n2_2_height_table6.csv");
@@ -86,14 +95,47 @@ void expectWithinBounds(const metrics::MartinMoyce& c) {
     EXPECT_LT(c.heightFit.rms, 0.08);
 }
 
+// The wall probe (0.582, 0.01 m), under water from the impact on: over
+// 0.4-0.9 s the mixed source's pressure there flips every other step between
+// 0 and twice its value (34-45 % zero samples, std/mean 1.0-1.2, on both
+// backends); the tutorial's HS source gives none and 0.30-0.41
+// (tests/benchmarks/RESULTS.md, tests/benchmarks/probeFlip.py). Bounds: 5 % and 0.6.
+void expectWallPressureWithoutFlip(const TutorialRun& run) {
+    const metrics::Series wall = metrics::readSeries(run.dir, "wallPressure", "p");
+    for (const auto& [from, to] : {std::pair{0.4, 0.7}, std::pair{0.7, 0.9}}) {
+        std::vector<double> p;
+        for (std::size_t row = 0; row < wall.time.size(); ++row)
+            if (wall.time[row] > from && wall.time[row] <= to) p.push_back(wall.columns[0][row]);
+        ASSERT_GT(p.size(), 100u) << "the run must reach " << to << " s";
+        double sum = 0, squares = 0;
+        int zeros = 0;
+        for (const double v : p) {
+            sum += v;
+            squares += v * v;
+            zeros += v == 0;
+        }
+        const double mean = sum / p.size();
+        const double spread = std::sqrt(std::max(0.0, squares / p.size() - mean * mean)) / mean;
+        const double zeroFraction = static_cast<double>(zeros) / p.size();
+        std::printf("  wall probe over (%.1f, %.1f] s: mean %.0f Pa, std/mean %.2f, %.1f %% zero samples (%zu)\n", from,
+                    to, mean, spread, 100 * zeroFraction, p.size());
+        EXPECT_LT(zeroFraction, 0.05);
+        EXPECT_LT(spread, 0.6);
+        EXPECT_GT(mean, 500);  // the water at the wall is about 0.1 m deep or more by then
+    }
+}
+
 }  // namespace
 
 class DamBreak2D : public testing::TestWithParam<std::string> {};
 
-TEST_P(DamBreak2D, FrontAndColumnHeightFollowMartinAndMoyce) {
-    const TutorialRun run = runTutorial("damBreak2D", GetParam(), "writeInterval 0.005;\n");
+// To 0.9 s: the front and the height are compared to 0.3 s, the wall
+// pressure after the impact over 0.4-0.9 s.
+TEST_P(DamBreak2D, FollowsMartinAndMoyceAndItsWallPressureDoesNotFlip) {
+    const TutorialRun run = runTutorial("damBreak2D", GetParam(), "writeInterval 0.005;\nendTime 0.9;\n");
     ASSERT_EQ(run.status, 0) << run.log.substr(run.log.size() > 3000 ? run.log.size() - 3000 : 0);
     expectWithinBounds(compareWithMartinMoyce(run));
+    expectWallPressureWithoutFlip(run);
 }
 
 // A column collapse written only from the contract, of another size and

@@ -109,7 +109,7 @@ CASES = {
         # What the smoke run must give, so that a broken metric fails it.
         "smokeBounds": {"pressureError": 0.1, "pressureNoise": 0.2, "spuriousSpeedRatio": 0.5},
     },
-    # Koshizuka & Oka's column collapse against Martin & Moyce (validation: DamBreak2D.FrontAndColumnHeight...).
+    # Koshizuka & Oka's column collapse against Martin & Moyce (validation: DamBreak2D.FollowsMartinAndMoyce...).
     "damBreak2D": {
         "tutorial": "damBreak2D",
         "around": seed_schemes(spacing=0.00365, precision="double", solver="BiCGSTAB", tolerance=1e-8),
