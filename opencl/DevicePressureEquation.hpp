@@ -32,8 +32,8 @@ class DevicePressureEquation {
         program.fill(csr.rowStart, cl_int(0), count + 1);  // an empty system until the first assembly
         csr.diagonalAt = diagonalAt_;
         flag_ = program.buffer<cl_int>(1);
-        surfaceValue_ = program.buffer<Real>(count);
-        program.fill(surfaceValue_, Real(0), count);
+        surfaceValue_ = program.buffer<Real>(1);  // a placeholder argument until a case extrapolates
+        program.fill(surfaceValue_, Real(0), 1);
     }
 
     void source(const StepConstants& k, const DeviceParticles<Real>& s, const GridArgs<Real>& grid,
@@ -50,6 +50,11 @@ class DevicePressureEquation {
     // The rows from the source of source(); reads back the number of entries.
     void assemble(const StepConstants& k, const DeviceParticles<Real>& s, const GridArgs<Real>& grid) {
         const MpsModel& m = k.model;
+        if (m.extrapolatesSurface() && !surfaceValueFull_) {
+            surfaceValue_ = program_.buffer<Real>(count_);
+            program_.fill(surfaceValue_, Real(0), count_);
+            surfaceValueFull_ = true;
+        }
         if (m.extrapolatesSurface())
             program_.run("surfacePressure", count_, n(), s.real[X], s.real[Y], s.real[Z], s.integer[TYPE],
                          s.integer[SURFACE], grid, real(m.reGradient), real(m.surfaceDistance), s.real[P],
@@ -131,6 +136,7 @@ class DevicePressureEquation {
     DeviceScan rowScan_;
     cl::Buffer source_, rowCount_, diagonalAt_, equationRow_, reached_, flag_;
     cl::Buffer surfaceValue_;  // the surface particles' pressures (formulas/SurfacePressure.h)
+    bool surfaceValueFull_ = false;  // one per particle, made by the first assembly that extrapolates
 };
 
 }  // namespace mps
