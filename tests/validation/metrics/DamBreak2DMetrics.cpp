@@ -5,6 +5,8 @@
 #include <stdexcept>
 
 #include "formulas/ParticleTypes.h"
+#include "mps/ParticleSampler.hpp"
+#include "run/FunctionObjects.hpp"
 
 namespace mps::metrics {
 
@@ -20,18 +22,12 @@ double frontPosition(const Particles& p, double l0) {
     return 0;
 }
 
-double columnHeight(const Particles& p, double l0) {
-    std::vector<double> heights;
-    for (std::size_t i = 0; i < p.size(); ++i)
-        if (p.type[i] == MPS_FLUID && p.x[i] < l0) heights.push_back(p.y[i]);
-    std::sort(heights.begin(), heights.end());
-    if (heights.empty() || heights.front() > 2 * l0) return 0;
-    double top = heights.front();
-    for (double h : heights) {
-        if (h - top > 2 * l0) break;
-        top = h;
-    }
-    return top + l0 / 2;
+double columnHeight(const Case& c, const Particles& p, double wallX) {
+    FunctionObjectSettings wall;
+    wall.type = "elevation";
+    wall.locations = {Vector3{wallX, 0, 0}};
+    HostSampler sampler(p);
+    return surfaceElevations(c, wall, sampler)[0];
 }
 
 MartinMoyce compareWithMartinMoyce(const CaseOutput& run) {
@@ -46,7 +42,8 @@ MartinMoyce compareWithMartinMoyce(const CaseOutput& run) {
     m.l0 = run.c.particles.spacing;
     for (const RestartState& s : run.states) {
         m.front.emplace_back(s.time * std::sqrt(2 * g / m.a), frontPosition(s.particles, m.l0) / m.a);
-        m.height.emplace_back(s.time * std::sqrt(g / m.a), columnHeight(s.particles, m.l0) / (2 * m.a));
+        const double height = columnHeight(run.c, s.particles, water.min[0]);
+        m.height.emplace_back(s.time * std::sqrt(g / m.a), height / (2 * m.a));
     }
     const auto table2 = readValidationTable("mm1952_n2_2_front_table2.csv");
     const auto table6 = readValidationTable("mm1952_n2_2_height_table6.csv");

@@ -14,9 +14,12 @@ namespace mps::metrics {
 // spray does not count), plus half a spacing: Z(0) = 1 exactly.
 double frontPosition(const Particles& p, double l0);
 
-// The top of the continuous water column in the first column of particles
-// at the upstream wall (x < l0), as the contract's elevation measures it.
-double columnHeight(const Particles& p, double l0);
+// The top of the continuous water column at the upstream wall: the
+// contract's elevation at x = wallX with its default radius of 2.1 spacings
+// (the fluid within x < wallX + 2.1 l0). A strip one spacing wide, used
+// before, lost the column for a frame wherever the particles at the wall had
+// left their lattice: HS at a/50 read H = 0.04 at tau = 1.48 for 0.66.
+double columnHeight(const Case& c, const Particles& p, double wallX);
 
 struct MartinMoyce {
     double a = 0, l0 = 0;             // column width and spacing, m
