@@ -89,6 +89,25 @@ class DevicePressureEquation {
         if (m.extrapolatesSurface()) program_.run("takeDirichletValues", count_, n(), equationRow_, rhs, s.real[P]);
     }
 
+    // The matrix for the solver: the CSR just assembled, and for matrixFree what its rows are made from.
+    DevicePressureOperator<Real> pressureOperator(const StepConstants& k, const DeviceParticles<Real>& s,
+                                                  const GridArgs<Real>& grid) const {
+        DevicePressureOperator<Real> op;
+        op.csr = csr;
+        op.matrixFree = k.model.solver.matrixOperator == "matrixFree";
+        if (!op.matrixFree) return op;
+        op.x = s.real[X];
+        op.y = s.real[Y];
+        op.z = s.real[Z];
+        op.type = s.integer[TYPE];
+        op.surface = s.integer[SURFACE];
+        op.equationRow = equationRow_;
+        op.grid = grid;
+        op.reLaplacian = real(k.model.reLaplacian);
+        op.coefficient = real(k.model.pressureLaplacianCoefficient);
+        return op;
+    }
+
     // The system as the cpu reference has it: rows and columns by host index, columns ascending.
     PressureSystem download(const DeviceParticles<Real>& s) {
         PressureSystem sys;

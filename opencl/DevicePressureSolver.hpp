@@ -1,5 +1,6 @@
 #pragma once
-// CG and BiCGSTAB with Jacobi on the device (linalg.cl), the algorithms of
+// CG and BiCGSTAB with Jacobi on the device (linalg.cl; the matrix as
+// DevicePressureOperator.hpp has it, CSR or matrix-free), the algorithms of
 // the cpu reference's Eigen solvers: the scalars stay on the device and the
 // host reads back one small block per iteration, the residual, to decide
 // when to stop. Residuals are |b - A x| / |b| as on the cpu; the final one is
@@ -11,6 +12,7 @@
 
 #include <cmath>
 
+#include "DevicePressureOperator.hpp"
 #include "DeviceProgram.hpp"
 #include "case/MpsSolution.hpp"
 #include "mps/StepReport.hpp"
@@ -18,14 +20,11 @@
 
 namespace mps {
 
-// The pressure system on the device, in CSR.
-struct DeviceCsr {
-    cl::Buffer rowStart, column, value, diagonalAt;
-};
-
 template <class Real, class Acc>
 class DevicePressureSolver {
   public:
+    using Operator = DevicePressureOperator<Real>;
+
     DevicePressureSolver(DeviceProgram& program, const PressureSolverSettings& settings, std::size_t n)
         : program_(program),
           settings_(settings),
@@ -40,7 +39,7 @@ class DevicePressureSolver {
     }
 
     // `xOut` holds the initial guess and receives the solution.
-    PressureSolveReport solve(const DeviceCsr& A, const cl::Buffer& bIn, cl::Buffer& xOut) {
+    PressureSolveReport solve(const Operator& A, const cl::Buffer& bIn, cl::Buffer& xOut) {
         const cl_int n = static_cast<cl_int>(n_);
         program_.run("toSolver", n_, n, bIn, b_);
         program_.run("toSolver", n_, n, xOut, x_);
@@ -50,11 +49,11 @@ class DevicePressureSolver {
     }
 
   private:
-    PressureSolveReport iterate(const DeviceCsr& A, const cl::Buffer& b, cl::Buffer& x) {
+    PressureSolveReport iterate(const Operator& A, const cl::Buffer& b, cl::Buffer& x) {
         PressureSolveReport report;
         report.solved = true;
         const cl_int n = static_cast<cl_int>(n_);
-        program_.run("jacobiInverse", n_, n, A.diagonalAt, A.value,
+        program_.run("jacobiInverse", n_, n, A.csr.diagonalAt, A.csr.value,
                      static_cast<cl_int>(settings_.preconditioner == "Jacobi"), inverseDiagonal_);
         report.initialResidual = trueResidual(A, b, x);
         const double target = std::max(settings_.tolerance, settings_.relTol * report.initialResidual);
@@ -111,7 +110,7 @@ class DevicePressureSolver {
     }
 
     // x += alpha p, r -= alpha q, z = M^-1 r, p = z + beta p, the scalars on the way.
-    void cgIteration(const DeviceCsr& A, cl::Buffer& x) {
+    void cgIteration(const Operator& A, cl::Buffer& x) {
         const cl_int n = static_cast<cl_int>(n_);
         multiply(A, p_, q_, p_);
         if (fused_) {
@@ -127,7 +126,7 @@ class DevicePressureSolver {
 
     // v = A y, s = r - alpha v, z = M^-1 s, t = A z, x += alpha y + omega z,
     // r = s - omega t, and the next direction p and yNext = M^-1 p.
-    void bicgIteration(const DeviceCsr& A, cl::Buffer& x, const cl::Buffer& y, cl::Buffer& yNext) {
+    void bicgIteration(const Operator& A, cl::Buffer& x, const cl::Buffer& y, cl::Buffer& yNext) {
         const cl_int n = static_cast<cl_int>(n_), groups = static_cast<cl_int>(groups_);
         multiply(A, y, q_, r0_);
         if (fused_)
@@ -155,15 +154,23 @@ class DevicePressureSolver {
     }
 
     // out = A in; partials a.out and out.out.
-    void multiply(const DeviceCsr& A, const cl::Buffer& in, cl::Buffer& out, const cl::Buffer& a) {
-        program_.run("multiply", n_, static_cast<cl_int>(n_), A.rowStart, A.column, A.value, in, out, a,
-                     partial_);
+    void multiply(const Operator& A, const cl::Buffer& in, cl::Buffer& out, const cl::Buffer& a) {
+        const cl_int n = static_cast<cl_int>(n_);
+        if (A.matrixFree)
+            program_.run("multiplyMatrixFree", n_, n, A.x, A.y, A.z, A.type, A.surface, A.grid, A.reLaplacian,
+                         A.coefficient, A.equationRow, A.csr.diagonalAt, A.csr.value, in, out, a, partial_);
+        else
+            program_.run("multiply", n_, n, A.csr.rowStart, A.csr.column, A.csr.value, in, out, a, partial_);
     }
 
     // r = b - A x; returns |r| / |b| and starts the scalars.
-    double trueResidual(const DeviceCsr& A, const cl::Buffer& b, const cl::Buffer& x) {
-        program_.run("residual", n_, static_cast<cl_int>(n_), A.rowStart, A.column, A.value, x, b, r_,
-                     partial_);
+    double trueResidual(const Operator& A, const cl::Buffer& b, const cl::Buffer& x) {
+        const cl_int n = static_cast<cl_int>(n_);
+        if (A.matrixFree)
+            program_.run("residualMatrixFree", n_, n, A.x, A.y, A.z, A.type, A.surface, A.grid, A.reLaplacian,
+                         A.coefficient, A.equationRow, A.csr.diagonalAt, A.csr.value, x, b, r_, partial_);
+        else
+            program_.run("residual", n_, n, A.csr.rowStart, A.csr.column, A.csr.value, x, b, r_, partial_);
         reduce(OP_RESIDUAL);
         const std::vector<Acc> s = program_.read<Acc>(scalars_, S_COUNT);
         bb_ = static_cast<double>(s[S_BB]);

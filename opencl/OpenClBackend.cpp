@@ -106,7 +106,8 @@ class OpenClBackend : public Backend {
         if (count_ == 0) return {};
         // The guess is the last pressure; on the Dirichlet rows their value where surfacePressure extrapolates
         // (DevicePressureEquation::assemble), else the last pressure there too.
-        PressureSolveReport report = solver_->solve(equation_->csr, equation_->rhs, particles_->real[P]);
+        PressureSolveReport report = solver_->solve(
+            equation_->pressureOperator(constants(), *particles_, cells_->grid), equation_->rhs, particles_->real[P]);
         report.matrixEntries = equation_->entries;
         return report;
     }

@@ -45,7 +45,7 @@ std::vector<std::string> programFiles(bool accDouble) {
                           "PressureEquation.h", "PressureGradient.h", "SurfacePressure.h", "Shifting.h", "StepCheck.h", "WallGuard.h"})
         files.push_back(std::string("formulas/") + f);
     for (const char* f : {"SolverSlots.h", "grid.cl", "cells.cl", "scan.cl", "mps.cl", "ppe.cl", "linalg.cl",
-                          "check.cl", "gather.cl"})
+                          "matrixFree.cl", "check.cl", "gather.cl"})
         files.push_back(std::string("programs/") + f);
     return files;
 }

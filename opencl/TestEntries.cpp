@@ -74,7 +74,9 @@ PressureSolveReport solveOnDevice(const DeviceChoice& choice, const PressureSolv
     program.write(b, std::vector<Real>(sys.rhs.begin(), sys.rhs.end()));
     program.write(x, std::vector<Real>(p.begin(), p.end()));
     DevicePressureSolver<Real, Acc> solver(program, settings, n);
-    const PressureSolveReport report = solver.solve(A, b, x);
+    DevicePressureOperator<Real> op;
+    op.csr = A;
+    const PressureSolveReport report = solver.solve(op, b, x);
     const std::vector<Real> solution = program.read<Real>(x, n);
     p.assign(solution.begin(), solution.end());
     return report;

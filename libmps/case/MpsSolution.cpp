@@ -7,7 +7,7 @@ PressureSolverSettings readMpsSolution(const Dictionary& d) {
     const Dictionary& solvers = d.subDict("solvers");
     solvers.checkKeys({"p"});
     const Dictionary& p = solvers.subDict("p");
-    p.checkKeys({"solver", "preconditioner", "tolerance", "relTol", "maxIter"});
+    p.checkKeys({"solver", "preconditioner", "tolerance", "relTol", "maxIter", "operator"});
     PressureSolverSettings s;
     s.solver = p.getChoice("solver", {"BiCGSTAB", "CG", "direct"});
     s.where = p.lookup("solver").where;
@@ -19,6 +19,7 @@ PressureSolverSettings readMpsSolution(const Dictionary& d) {
         throw InputError(p.lookup("relTol").where, "relTol must lie in [0, 1)");
     s.maxIter = static_cast<int>(p.getIntegerOr("maxIter", s.maxIter));
     if (s.maxIter < 1) throw InputError(p.lookup("maxIter").where, "maxIter must be >= 1");
+    s.matrixOperator = p.getChoiceOr("operator", {"CSR", "matrixFree"}, s.matrixOperator);
     return s;
 }
 

@@ -13,6 +13,9 @@ struct PressureSolverSettings {
     double tolerance = 1e-8;
     double relTol = 0;
     int maxIter = 2000;
+    // How the OpenCL solvers multiply by the matrix: the assembled CSR, or matrixFree (each
+    // product computes the entries again from the particles; the cpu reference always uses its matrix).
+    std::string matrixOperator = "CSR";  // CSR | matrixFree
     SourceLocation where;  // of `solver`, for errors that depend on the backend
 };
 

@@ -198,7 +198,10 @@ void Run::logModel(const MpsModel& m) {
     log_ << "\n     PPE " << p.solver;
     if (p.solver != "direct")
         log_ << " (" << p.preconditioner << "), tolerance " << p.tolerance << ", relTol " << p.relTol
-             << ", maxIter " << p.maxIter;
+             << ", maxIter " << p.maxIter << ", operator "
+             << (p.matrixOperator == "CSR" || case_.control.backend.type == "opencl"
+                     ? p.matrixOperator
+                     : "CSR (the cpu reference multiplies by its assembled matrix)");
     log_ << "\n\n";
 }
 

@@ -227,6 +227,68 @@ TEST(OpenClBackend, MovingTankIn3DMatchesTheReference) {
     EXPECT_LT(d.pressure, 1e-5);
 }
 
+// `operator matrixFree;` (DevicePressureOperator.hpp): the products compute
+// the rows again from the particles, in fillRows's order. The same steps as
+// the reference within the CSR product's bounds, in 2D (double and single)
+// and in 3D with a moving wall; and on the device the same steps as the CSR
+// product to the last digits (the sums differ only where the compiler fuses
+// a multiply and an add differently).
+static CaseSetup matrixFree(CaseSetup s) {
+    s.k.model.solver.matrixOperator = "matrixFree";
+    return s;
+}
+
+TEST(OpenClBackend, MatrixFreeStepsMatchTheReference) {
+    const CaseSetup damBreak = matrixFree(solvedTo(1e-8, CaseSetup(tutorial("damBreak2D"))));
+    const Difference d = runBoth(damBreak, 40, 2e-4, "double");
+    EXPECT_LT(d.position, 2e-8);
+    EXPECT_LT(d.velocity, 1e-6);
+    EXPECT_LT(d.pressure, 1e-5);
+    const Difference f = runBoth(damBreak, 40, 2e-4, "single");
+    EXPECT_LT(f.position, 1e-3);
+    EXPECT_LT(f.velocity, 1e-2);
+    EXPECT_LT(f.pressure, 1e-2);
+    auto files = test::smallCase2D();
+    files["system/particleDict"] =
+        "dimensions 3;\nspacing 0.01;\nregions {\n water { type fluid; shape box; min (0 0 0); max (0.08 "
+        "0.06 0.05); }\n"
+        " tank { type wall; shape container; min (0 0 0); max (0.1 0.06 0.1); motion shake; }\n}\n";
+    files["constant/g"] = "value (0 0 -9.81);\n";
+    files["constant/dynamicMotionDict"] =
+        "shake { type oscillatingLinear; amplitude (0.02 0 0.004); omega 12; phase -1.5707963; }\n";
+    const Difference t = runBoth(matrixFree(CaseSetup(test::writeCase("opencl-3d-matrix-free", files))), 30, 5e-4,
+                                 "double");
+    EXPECT_LT(t.position, 1e-9);
+    EXPECT_LT(t.velocity, 1e-6);
+    EXPECT_LT(t.pressure, 1e-5);
+}
+
+TEST(OpenClBackend, MatrixFreeStepsMatchTheCsrOnesOnTheDevice) {
+    const CaseSetup csr = solvedTo(1e-8, CaseSetup(tutorial("hydrostaticTank2D")));
+    const CaseSetup rowsAgain = matrixFree(csr);
+    auto a = openCl(csr), b = openCl(rowsAgain);
+    a->setState(csr.particles);
+    b->setState(csr.particles);
+    int iterationsA = 0, iterationsB = 0;
+    for (int step = 1; step <= 40; ++step) {
+        const StepReport ra = a->advance(2e-4, {}), rb = b->advance(2e-4, {});
+        ASSERT_TRUE(ra.pressure.converged && rb.pressure.converged) << "step " << step;
+        iterationsA += ra.pressure.iterations;
+        iterationsB += rb.pressure.iterations;
+    }
+    Particles want = csr.particles, got = csr.particles;
+    a->getState(want);
+    b->getState(got);
+    const Difference d = compare(want, got, csr.k.model.spacing);
+    std::printf("hydrostaticTank2D, 40 steps, CSR against matrixFree: %d and %d iterations, largest difference in "
+                "position %.2e l0, velocity %.2e, pressure %.2e\n",
+                iterationsA, iterationsB, d.position, d.velocity, d.pressure);
+    EXPECT_NEAR(iterationsB, iterationsA, 40);  // at most one iteration a step apart
+    EXPECT_LT(d.position, 1e-10);
+    EXPECT_LT(d.velocity, 1e-8);
+    EXPECT_LT(d.pressure, 1e-7);
+}
+
 // A wall particle outside the domain is bad (the step diverged); a fluid one is lost (taken out).
 TEST(OpenClBackend, FlagsTheFirstParticleThatLeavesTheDomain) {
     CaseSetup s(tutorial("hydrostaticTank2D"));

@@ -140,6 +140,17 @@ TEST(CaseErrors, UnknownChoiceListsTheValidOnes) {
     files["system/mpsSchemes"] = "kernel improved;\nsurfaceDetection { type asymetry; }\n";
     EXPECT_EQ(caseError(files, "case-bad-detection"),
               "system/mpsSchemes:2: unknown type 'asymetry'; valid: numberDensity asymmetry");
+    files = test::smallCase2D();
+    files["system/mpsSolution"] = "solvers\n{\n    p { solver CG; operator dense; }\n}\n";
+    EXPECT_EQ(caseError(files, "case-bad-operator"),
+              "system/mpsSolution:3: unknown operator 'dense'; valid: CSR matrixFree");
+}
+
+TEST(Case, TheOperatorIsCsrUnlessMatrixFreeIsAsked) {
+    auto files = test::smallCase2D();
+    EXPECT_EQ(readCase(test::writeCase("case-operator-default", files)).pressureSolver.matrixOperator, "CSR");
+    files["system/mpsSolution"] = "solvers { p { solver CG; operator matrixFree; } }\n";
+    EXPECT_EQ(readCase(test::writeCase("case-operator-set", files)).pressureSolver.matrixOperator, "matrixFree");
 }
 
 TEST(CaseErrors, SyntaxErrorNamesFileAndLine) {
