@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <cstdio>
 #include <random>
 #include <sstream>
@@ -212,7 +213,8 @@ TEST(OpenClBackend, DamBreakStepsMatchTheReferenceInSingle) {
     EXPECT_LT(d.pressure, 1e-2);
 }
 
-TEST(OpenClBackend, MovingTankIn3DMatchesTheReference) {
+// A small 3D tank shaken sideways and up and down.
+static std::map<std::string, std::string> movingTank3D() {
     auto files = test::smallCase2D();
     files["system/particleDict"] =
         "dimensions 3;\nspacing 0.01;\nregions {\n water { type fluid; shape box; min (0 0 0); max (0.08 "
@@ -221,7 +223,11 @@ TEST(OpenClBackend, MovingTankIn3DMatchesTheReference) {
     files["constant/g"] = "value (0 0 -9.81);\n";
     files["constant/dynamicMotionDict"] =
         "shake { type oscillatingLinear; amplitude (0.02 0 0.004); omega 12; phase -1.5707963; }\n";
-    const Difference d = runBoth(CaseSetup(test::writeCase("opencl-3d", files)), 30, 5e-4, "double");
+    return files;
+}
+
+TEST(OpenClBackend, MovingTankIn3DMatchesTheReference) {
+    const Difference d = runBoth(CaseSetup(test::writeCase("opencl-3d", movingTank3D())), 30, 5e-4, "double");
     EXPECT_LT(d.position, 1e-9);
     EXPECT_LT(d.velocity, 1e-6);
     EXPECT_LT(d.pressure, 1e-5);
@@ -248,16 +254,8 @@ TEST(OpenClBackend, MatrixFreeStepsMatchTheReference) {
     EXPECT_LT(f.position, 1e-3);
     EXPECT_LT(f.velocity, 1e-2);
     EXPECT_LT(f.pressure, 1e-2);
-    auto files = test::smallCase2D();
-    files["system/particleDict"] =
-        "dimensions 3;\nspacing 0.01;\nregions {\n water { type fluid; shape box; min (0 0 0); max (0.08 "
-        "0.06 0.05); }\n"
-        " tank { type wall; shape container; min (0 0 0); max (0.1 0.06 0.1); motion shake; }\n}\n";
-    files["constant/g"] = "value (0 0 -9.81);\n";
-    files["constant/dynamicMotionDict"] =
-        "shake { type oscillatingLinear; amplitude (0.02 0 0.004); omega 12; phase -1.5707963; }\n";
-    const Difference t = runBoth(matrixFree(CaseSetup(test::writeCase("opencl-3d-matrix-free", files))), 30, 5e-4,
-                                 "double");
+    const Difference t =
+        runBoth(matrixFree(CaseSetup(test::writeCase("opencl-3d-matrix-free", movingTank3D()))), 30, 5e-4, "double");
     EXPECT_LT(t.position, 1e-9);
     EXPECT_LT(t.velocity, 1e-6);
     EXPECT_LT(t.pressure, 1e-5);
