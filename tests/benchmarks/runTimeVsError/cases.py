@@ -7,7 +7,7 @@ A grid is a list of (label, changes) pairs: the changes from the settings
 the grid is made around (keys: spacing, precision, solver, preconditioner,
 tolerance, collision, viscosity, surface, kernel, laplacian, gradient,
 shifting, source, laplacianModel, numberDensityRadius, gradientRadius,
-surfacePressure),
+surfacePressure, operator),
 and the label
 that names the point in the plots. "precision" is ignored on the cpu
 reference, which is always double. A case's "around" are the settings its
@@ -104,6 +104,8 @@ CASES = {
             # The driver's own test: two cheap points, a few hundred steps.
             "smoke": [("spacing 0.01", {"spacing": 0.01}),
                       ("spacing 0.01, tolerance 1e-4", {"spacing": 0.01, "tolerance": 1e-4})],
+            # Issue 14's matrix-free products beside the CSR ones, on the OpenCL devices.
+            "operator": [("old default", {}), ("matrix-free", {"operator": "matrixFree"})],
         },
         "smokeEndTime": 0.12,
         # What the smoke run must give, so that a broken metric fails it.
@@ -155,6 +157,9 @@ CASES = {
                 ("tolerance 1e-8", {"tolerance": 1e-8}),
                 ("spacing 0.01", {"spacing": 0.01}),
                 ("corrected, shifting", {"gradient": "corrected", "shifting": "fickian"}),
+                # Issue 14: the products without the stored matrix (the same sums, another cost).
+                ("matrix-free", {"operator": "matrixFree"}),
+                ("spacing 0.02, matrix-free", {"spacing": 0.02, "operator": "matrixFree"}),
             ],
         },
     },
