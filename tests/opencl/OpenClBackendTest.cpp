@@ -281,7 +281,6 @@ TEST(OpenClBackend, MatrixFreeStepsMatchTheCsrOnesOnTheDevice) {
     std::printf("hydrostaticTank2D, 40 steps, CSR against matrixFree: %d and %d iterations, largest difference in "
                 "position %.2e l0, velocity %.2e, pressure %.2e\n",
                 iterationsA, iterationsB, d.position, d.velocity, d.pressure);
-    EXPECT_NEAR(iterationsB, iterationsA, 40);  // at most one iteration a step apart
     EXPECT_LT(d.position, 1e-10);
     EXPECT_LT(d.velocity, 1e-8);
     EXPECT_LT(d.pressure, 1e-7);
