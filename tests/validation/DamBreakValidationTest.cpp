@@ -54,7 +54,7 @@ metrics::MartinMoyce compareWithMartinMoyce(const TutorialRun& run) {
     EXPECT_NEAR(c.front.front().second, 1.0, 1e-9);
     const auto table2 = metrics::readValidationTable("mm1952_n2_2_front_table2.csv");
     const auto table6 = metrics::readValidationTable("mm1952_n2_2_height_table6.csv");
-    const double tauEnd = c.height.back().first;
+    const double tauEnd = std::min(c.height.back().first, metrics::heightTauEnd);
     std::printf("%s on %s vs Martin & Moyce (n^2 = 2), a = %.3f m, l0 = a/%.0f:\n",
                 run.dir.filename().c_str(), run.backend.c_str(), c.a, c.a / c.l0);
     std::printf("  front Z(T), T <= 3:   RMS %.4f (%d points); with delay dT = %.2f: RMS %.4f\n",
@@ -97,8 +97,8 @@ void expectWithinBounds(const metrics::MartinMoyce& c) {
 
 // The wall probe (0.582, 0.01 m), under water from the impact on: over
 // 0.4-0.9 s the mixed source's pressure there flips every other step between
-// 0 and twice its value (34-45 % zero samples, std/mean 1.0-1.2, on both
-// backends); the tutorial's HS source gives none and 0.30-0.41
+// 0 and twice its value (19-46 % zero samples, std/mean 0.8-1.2, on both
+// backends); the tutorial's HS source gives none and 0.31-0.41
 // (tests/benchmarks/RESULTS.md, tests/benchmarks/probeFlip.py). Bounds: 5 % and 0.6.
 void expectWallPressureWithoutFlip(const TutorialRun& run) {
     const metrics::Series wall = metrics::readSeries(run.dir, "wallPressure", "p");
@@ -129,8 +129,9 @@ void expectWallPressureWithoutFlip(const TutorialRun& run) {
 
 class DamBreak2D : public testing::TestWithParam<std::string> {};
 
-// To 0.9 s: the front and the height are compared to 0.3 s, the wall
-// pressure after the impact over 0.4-0.9 s.
+// To 0.9 s: the front is compared to T = 3 (0.26 s), the height to tau = 2.5
+// (0.3 s, metrics::heightTauEnd), the wall pressure after the impact over
+// 0.4-0.9 s.
 TEST_P(DamBreak2D, FollowsMartinAndMoyceAndItsWallPressureDoesNotFlip) {
     const TutorialRun run = runTutorial("damBreak2D", GetParam(), "writeInterval 0.005;\nendTime 0.9;\n");
     ASSERT_EQ(run.status, 0) << run.log.substr(run.log.size() > 3000 ? run.log.size() - 3000 : 0);

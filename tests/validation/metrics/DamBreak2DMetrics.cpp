@@ -47,7 +47,10 @@ MartinMoyce compareWithMartinMoyce(const CaseOutput& run) {
     }
     const auto table2 = readValidationTable("mm1952_n2_2_front_table2.csv");
     const auto table6 = readValidationTable("mm1952_n2_2_height_table6.csv");
-    const double tauEnd = m.height.back().first;
+    // The height to tau = 2.5 at most (t = 0.3 s at a = 0.146 m): later, the surge that this tank's far wall,
+    // 4a away, reflects (the front reaches it at T = 3.1) runs back along the floor; Martin & Moyce's tank was
+    // longer (their Table 2 goes past Z = 4).
+    const double tauEnd = std::min(m.height.back().first, heightTauEnd);
     m.frontRaw = compareCurves(m.front, table2, 3.0, 0);
     m.frontFit = bestShift(m.front, table2, 3.0, 0.6);
     m.heightRaw = compareCurves(m.height, table6, tauEnd, 0);

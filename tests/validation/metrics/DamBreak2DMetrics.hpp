@@ -21,11 +21,14 @@ double frontPosition(const Particles& p, double l0);
 // left their lattice: HS at a/50 read H = 0.04 at tau = 1.48 for 0.66.
 double columnHeight(const Case& c, const Particles& p, double wallX);
 
+// The column height is compared up to here (tau = t sqrt(g / a)).
+constexpr double heightTauEnd = 2.5;
+
 struct MartinMoyce {
     double a = 0, l0 = 0;             // column width and spacing, m
     Curve front, height;              // simulated Z(T) and H(tau), one point per written state
     CurveError frontRaw, frontFit;    // T <= 3, the delay in [0, 0.6]
-    CurveError heightRaw, heightFit;  // tau up to the end of the run
+    CurveError heightRaw, heightFit;  // tau up to the end of the run, or heightTauEnd
 };
 
 // Every written state of a column collapse (the column is the case's fluid
