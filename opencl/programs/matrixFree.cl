@@ -1,7 +1,9 @@
 /* The pressure matrix times a vector without the stored matrix (`operator
  * matrixFree;` in mpsSolution, DevicePressureOperator.hpp): each row's
  * off-diagonal entries are computed again from the particles, with fillRows's
- * loop (ppe.cl) and in its order, so the sums are those of the CSR product;
+ * loop (ppe.cl) and in its order, so the sums are those of the CSR product
+ * where it takes a row in one work-item (CPU devices; on GPUs it splits a row
+ * over ROW_LANES work-items, which adds in another order);
  * the diagonal is the assembled one (value[diagonalAt[i]]), which carries the
  * reach's and mps_close_row's changes. A row outside the equation is the
  * identity. Positions and the cell list are read instead of the matrix: 16

@@ -18,8 +18,12 @@ for op in CSR matrixFree; do
     rm -rf "$dir" && mkdir -p "$dir" && cp -r "$source/system" "$source/constant" "$dir/"
     sed -i "s/^startFrom .*/startFrom       startTime;/" "$dir/system/controlDict"
     [ -n "$spacing" ] && echo "spacing $spacing;" >> "$dir/system/particleDict"
-    # The operator, in the p solver's dictionary: the last `}` of its line closes `solvers`.
-    sed -i "0,/maxIter/s/\(maxIter[^;]*;\)/\1 operator $op;/" "$dir/system/mpsSolution"
+    # The operator, in the p solver's dictionary: replaces the case's own, else goes after maxIter.
+    if grep -q "\boperator " "$dir/system/mpsSolution"; then
+        sed -i "s/\boperator [A-Za-z]*;/operator $op;/" "$dir/system/mpsSolution"
+    else
+        sed -i "0,/maxIter/s/\(maxIter[^;]*;\)/\1 operator $op;/" "$dir/system/mpsSolution"
+    fi
     grep -q "operator $op;" "$dir/system/mpsSolution" || { echo "no maxIter in $dir/system/mpsSolution" >&2; exit 1; }
     CLMPS_PROFILE_KERNELS=1 "$solver" -case "$dir" -backend opencl "$@" > "$dir/log.mpsSolver" 2>&1 ||
         { tail -20 "$dir/log.mpsSolver"; exit 1; }

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <map>
 #include <cstdio>
+#include <cstdlib>
 #include <random>
 #include <sstream>
 
@@ -237,8 +238,7 @@ TEST(OpenClBackend, MovingTankIn3DMatchesTheReference) {
 // the rows again from the particles, in fillRows's order. The same steps as
 // the reference within the CSR product's bounds, in 2D (double and single)
 // and in 3D with a moving wall; and on the device the same steps as the CSR
-// product to the last digits (the sums differ only where the compiler fuses
-// a multiply and an add differently).
+// product.
 static CaseSetup matrixFree(CaseSetup s) {
     s.k.model.solver.matrixOperator = "matrixFree";
     return s;
@@ -261,29 +261,43 @@ TEST(OpenClBackend, MatrixFreeStepsMatchTheReference) {
     EXPECT_LT(t.pressure, 1e-5);
 }
 
+// With the launch profile on (its table goes to standard error when a
+// backend's program closes), so that the test sees that the products were
+// the matrix-free ones. On CPU devices (one work-item a row in the CSR
+// product) the steps are the same to the bit; on GPUs the CSR product adds a
+// row's entries in ROW_LANES parts, so the solves stop at other iterates:
+// the bounds are those of the reference tests.
 TEST(OpenClBackend, MatrixFreeStepsMatchTheCsrOnesOnTheDevice) {
     const CaseSetup csr = solvedTo(1e-8, CaseSetup(tutorial("hydrostaticTank2D")));
     const CaseSetup rowsAgain = matrixFree(csr);
-    auto a = openCl(csr), b = openCl(rowsAgain);
-    a->setState(csr.particles);
-    b->setState(csr.particles);
-    int iterationsA = 0, iterationsB = 0;
-    for (int step = 1; step <= 40; ++step) {
-        const StepReport ra = a->advance(2e-4, {}), rb = b->advance(2e-4, {});
-        ASSERT_TRUE(ra.pressure.converged && rb.pressure.converged) << "step " << step;
-        iterationsA += ra.pressure.iterations;
-        iterationsB += rb.pressure.iterations;
-    }
     Particles want = csr.particles, got = csr.particles;
-    a->getState(want);
-    b->getState(got);
+    int iterationsA = 0, iterationsB = 0;
+    setenv("CLMPS_PROFILE_KERNELS", "1", 1);
+    testing::internal::CaptureStderr();
+    {
+        auto a = openCl(csr), b = openCl(rowsAgain);
+        a->setState(csr.particles);
+        b->setState(csr.particles);
+        for (int step = 1; step <= 40; ++step) {
+            const StepReport ra = a->advance(2e-4, {}), rb = b->advance(2e-4, {});
+            ASSERT_TRUE(ra.pressure.converged && rb.pressure.converged) << "step " << step;
+            iterationsA += ra.pressure.iterations;
+            iterationsB += rb.pressure.iterations;
+        }
+        a->getState(want);
+        b->getState(got);
+    }
+    const std::string profiles = testing::internal::GetCapturedStderr();
+    unsetenv("CLMPS_PROFILE_KERNELS");
+    EXPECT_NE(profiles.find("multiplyMatrixFree"), std::string::npos) << profiles;
+    EXPECT_NE(profiles.find("residualMatrixFree"), std::string::npos);
     const Difference d = compare(want, got, csr.k.model.spacing);
     std::printf("hydrostaticTank2D, 40 steps, CSR against matrixFree: %d and %d iterations, largest difference in "
                 "position %.2e l0, velocity %.2e, pressure %.2e\n",
                 iterationsA, iterationsB, d.position, d.velocity, d.pressure);
-    EXPECT_LT(d.position, 1e-10);
-    EXPECT_LT(d.velocity, 1e-8);
-    EXPECT_LT(d.pressure, 1e-7);
+    EXPECT_LT(d.position, 1e-9);
+    EXPECT_LT(d.velocity, 1e-6);
+    EXPECT_LT(d.pressure, 1e-5);
 }
 
 // A wall particle outside the domain is bad (the step diverged); a fluid one is lost (taken out).
