@@ -76,12 +76,15 @@ class DevicePressureEquation {
                      real(m.pressureLaplacianCoefficient), source_,
                      csr.rowStart, csr.column, csr.value, diagonalAt_, rhs, equationRow_, surfaceValue_);
         // Rows cut off from the surface: spread the reach until it stops growing (checked every 4 sweeps).
+        // The sweeps go forwards and backwards in turn: where work-items run in order (CPU devices) a sweep
+        // carries the reach along the whole of its direction, so it crosses the tank in a few sweeps instead
+        // of one cell row a sweep. The rows reached at the end are the same in any order.
         program_.run("seedReached", count_, n(), csr.rowStart, csr.value, diagonalAt_, equationRow_,
                      reached_);
         for (cl_int changed = 1; changed;) {
             program_.fill(flag_, cl_int(0), 1);
-            for (int sweep = 0; sweep < 4; ++sweep)
-                program_.run("spreadReached", count_, n(), csr.rowStart, csr.column, reached_, flag_);
+            for (cl_int sweep = 0; sweep < 4; ++sweep)
+                program_.run("spreadReached", count_, n(), csr.rowStart, csr.column, sweep % 2, reached_, flag_);
             changed = program_.read<cl_int>(flag_, 1)[0];
         }
         program_.fill(flag_, cl_int(0), 1);

@@ -128,11 +128,12 @@ __kernel void seedReached(const int count, __global const int* rowStart, __globa
     reached[i] = mps_row_touches_surface(diagonal, offDiagonal) ? 1 : 0;
 }
 
-/* One sweep of the reach through the matrix graph; races only ever write 1. */
+/* One sweep of the reach through the matrix graph, over the rows in increasing or (backwards) decreasing
+ * order; races only ever write 1. */
 __kernel void spreadReached(const int count, __global const int* rowStart, __global const int* column,
-                            __global int* reached, __global int* changed) {
-    const int i = get_global_id(0);
-    if (i >= count || reached[i]) return;
+                            const int backwards, __global int* reached, __global int* changed) {
+    const int i = backwards ? count - 1 - (int)get_global_id(0) : (int)get_global_id(0);
+    if (i < 0 || i >= count || reached[i]) return;
     for (int e = rowStart[i]; e < rowStart[i + 1]; ++e)
         if (reached[column[e]]) {
             reached[i] = 1;
