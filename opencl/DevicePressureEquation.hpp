@@ -50,15 +50,16 @@ class DevicePressureEquation {
     // The rows from the source of source(); reads back the number of entries.
     void assemble(const StepConstants& k, const DeviceParticles<Real>& s, const GridArgs<Real>& grid) {
         const MpsModel& m = k.model;
-        if (m.extrapolatesSurface() && !surfaceValueFull_) {
-            surfaceValue_ = program_.buffer<Real>(count_);
-            program_.fill(surfaceValue_, Real(0), count_);
-            surfaceValueFull_ = true;
-        }
-        if (m.extrapolatesSurface())
+        if (m.extrapolatesSurface()) {
+            if (!surfaceValueFull_) {
+                surfaceValue_ = program_.buffer<Real>(count_);
+                program_.fill(surfaceValue_, Real(0), count_);
+                surfaceValueFull_ = true;
+            }
             program_.run("surfacePressure", count_, n(), s.real[X], s.real[Y], s.real[Z], s.integer[TYPE],
                          s.integer[SURFACE], grid, real(m.reGradient), real(m.surfaceDistance), s.real[P],
                          surfaceValue_);
+        }
         program_.run("rowCounts", count_, n(), s.real[X], s.real[Y], s.real[Z], s.integer[TYPE],
                      s.integer[SURFACE], grid, real(m.reLaplacian), rowCount_);
         rowScan_.exclusive(program_, rowCount_, csr.rowStart, count_ + 1);

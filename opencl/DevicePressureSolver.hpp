@@ -153,24 +153,26 @@ class DevicePressureSolver {
                      static_cast<cl_int>(operation), scalars_);
     }
 
-    // out = A in; partials a.out and out.out.
-    void multiply(const Operator& A, const cl::Buffer& in, cl::Buffer& out, const cl::Buffer& a) {
+    // Runs a kernel that multiplies by the matrix, with its own arguments after the matrix's: `csrKernel` on
+    // the CSR (linalg.cl), or its twin `matrixFreeKernel` on what the rows are made from (matrixFree.cl).
+    template <class... Rest>
+    void runOnMatrix(const char* csrKernel, const char* matrixFreeKernel, const Operator& A, const Rest&... rest) {
         const cl_int n = static_cast<cl_int>(n_);
         if (A.matrixFree)
-            program_.run("multiplyMatrixFree", n_, n, A.x, A.y, A.z, A.type, A.surface, A.grid, A.reLaplacian,
-                         A.coefficient, A.equationRow, A.csr.diagonalAt, A.csr.value, in, out, a, partial_);
+            program_.run(matrixFreeKernel, n_, n, A.x, A.y, A.z, A.type, A.surface, A.grid, A.reLaplacian,
+                         A.coefficient, A.equationRow, A.csr.diagonalAt, A.csr.value, rest...);
         else
-            program_.run("multiply", n_, n, A.csr.rowStart, A.csr.column, A.csr.value, in, out, a, partial_);
+            program_.run(csrKernel, n_, n, A.csr.rowStart, A.csr.column, A.csr.value, rest...);
+    }
+
+    // out = A in; partials a.out and out.out.
+    void multiply(const Operator& A, const cl::Buffer& in, cl::Buffer& out, const cl::Buffer& a) {
+        runOnMatrix("multiply", "multiplyMatrixFree", A, in, out, a, partial_);
     }
 
     // r = b - A x; returns |r| / |b| and starts the scalars.
     double trueResidual(const Operator& A, const cl::Buffer& b, const cl::Buffer& x) {
-        const cl_int n = static_cast<cl_int>(n_);
-        if (A.matrixFree)
-            program_.run("residualMatrixFree", n_, n, A.x, A.y, A.z, A.type, A.surface, A.grid, A.reLaplacian,
-                         A.coefficient, A.equationRow, A.csr.diagonalAt, A.csr.value, x, b, r_, partial_);
-        else
-            program_.run("residual", n_, n, A.csr.rowStart, A.csr.column, A.csr.value, x, b, r_, partial_);
+        runOnMatrix("residual", "residualMatrixFree", A, x, b, r_, partial_);
         reduce(OP_RESIDUAL);
         const std::vector<Acc> s = program_.read<Acc>(scalars_, S_COUNT);
         bb_ = static_cast<double>(s[S_BB]);
