@@ -280,7 +280,10 @@ TEST(OpenClBackend, MatrixFreeStepsMatchTheCsrOnesOnTheDevice) {
         b->setState(csr.particles);
         for (int step = 1; step <= 40; ++step) {
             const StepReport ra = a->advance(2e-4, {}), rb = b->advance(2e-4, {});
-            ASSERT_TRUE(ra.pressure.converged && rb.pressure.converged) << "step " << step;
+            if (!(ra.pressure.converged && rb.pressure.converged)) {  // not ASSERT: stderr is being captured
+                ADD_FAILURE() << "the solve did not converge at step " << step;
+                break;
+            }
             iterationsA += ra.pressure.iterations;
             iterationsB += rb.pressure.iterations;
         }

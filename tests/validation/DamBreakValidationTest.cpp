@@ -45,8 +45,9 @@ metrics::MartinMoyce compareWithMartinMoyce(const TutorialRun& run) {
     // Every particle kept while the front is compared (T <= 3, t < 0.26 s here); later the surge
     // throws spray over the far wall's top out of the domain: at most 0.5 % of the fluid.
     const std::size_t fluid = run.states.front().particles.count(ParticleType::Fluid);
-    for (const RestartState& s : run.states) {
-        if (s.time * std::sqrt(2 * 9.81 / c.a) <= 3.0)
+    for (std::size_t k = 0; k < run.states.size(); ++k) {  // c.front[k]: the state's T and Z
+        const RestartState& s = run.states[k];
+        if (c.front[k].first <= 3.0)
             EXPECT_EQ(s.particles.size(), run.states.front().particles.size()) << "t = " << s.time;
         else
             EXPECT_GE(s.particles.count(ParticleType::Fluid), fluid - fluid / 200) << "t = " << s.time;
@@ -54,7 +55,7 @@ metrics::MartinMoyce compareWithMartinMoyce(const TutorialRun& run) {
     EXPECT_NEAR(c.front.front().second, 1.0, 1e-9);
     const auto table2 = metrics::readValidationTable("mm1952_n2_2_front_table2.csv");
     const auto table6 = metrics::readValidationTable("mm1952_n2_2_height_table6.csv");
-    const double tauEnd = std::min(c.height.back().first, metrics::heightTauEnd);
+    const double tauEnd = c.heightEnd;
     std::printf("%s on %s vs Martin & Moyce (n^2 = 2), a = %.3f m, l0 = a/%.0f:\n",
                 run.dir.filename().c_str(), run.backend.c_str(), c.a, c.a / c.l0);
     std::printf("  front Z(T), T <= 3:   RMS %.4f (%d points); with delay dT = %.2f: RMS %.4f\n",

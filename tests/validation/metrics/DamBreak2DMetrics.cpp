@@ -50,11 +50,11 @@ MartinMoyce compareWithMartinMoyce(const CaseOutput& run) {
     // The height to tau = 2.5 at most (t = 0.3 s at a = 0.146 m): later, the surge that this tank's far wall,
     // 4a away, reflects (the front reaches it at T = 3.1) runs back along the floor; Martin & Moyce's tank was
     // longer (their Table 2 goes past Z = 4).
-    const double tauEnd = std::min(m.height.back().first, heightTauEnd);
+    m.heightEnd = std::min(m.height.back().first, heightTauEnd);
     m.frontRaw = compareCurves(m.front, table2, 3.0, 0);
     m.frontFit = bestShift(m.front, table2, 3.0, 0.6);
-    m.heightRaw = compareCurves(m.height, table6, tauEnd, 0);
-    m.heightFit = bestShift(m.height, table6, tauEnd, 0.6);
+    m.heightRaw = compareCurves(m.height, table6, m.heightEnd, 0);
+    m.heightFit = bestShift(m.height, table6, m.heightEnd, 0.6);
     return m;
 }
 

@@ -28,7 +28,8 @@ struct MartinMoyce {
     double a = 0, l0 = 0;             // column width and spacing, m
     Curve front, height;              // simulated Z(T) and H(tau), one point per written state
     CurveError frontRaw, frontFit;    // T <= 3, the delay in [0, 0.6]
-    CurveError heightRaw, heightFit;  // tau up to the end of the run, or heightTauEnd
+    double heightEnd = 0;             // the height is compared to this tau: the run's end, or heightTauEnd
+    CurveError heightRaw, heightFit;  // tau up to heightEnd
 };
 
 // Every written state of a column collapse (the column is the case's fluid
