@@ -101,7 +101,8 @@ endif()
 add_library(mps_metrics validation/metrics/Curves.cpp validation/metrics/CaseOutput.cpp
   validation/metrics/DamBreak2DMetrics.cpp validation/metrics/HydrostaticMetrics.cpp
   validation/metrics/SphericTest2Metrics.cpp validation/metrics/LongRunMetrics.cpp
-  validation/metrics/FreeSloshingMetrics.cpp validation/metrics/CaseMetrics.cpp)
+  validation/metrics/FreeSloshingMetrics.cpp validation/metrics/SampleStatistics.cpp
+  validation/metrics/CaseMetrics.cpp)
 target_include_directories(mps_metrics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/validation)
 target_link_libraries(mps_metrics PUBLIC mps)
 target_compile_definitions(mps_metrics PRIVATE MPS_VALIDATION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/validation/data")

@@ -16,6 +16,7 @@
 #include "TestCase.hpp"
 #include "ValidationRun.hpp"
 #include "metrics/DamBreak2DMetrics.hpp"
+#include "metrics/SampleStatistics.hpp"
 #include "metrics/SphericTest2Metrics.hpp"
 
 using namespace mps;
@@ -108,21 +109,12 @@ void expectWallPressureWithoutFlip(const TutorialRun& run) {
         for (std::size_t row = 0; row < wall.time.size(); ++row)
             if (wall.time[row] > from && wall.time[row] <= to) p.push_back(wall.columns[0][row]);
         ASSERT_GT(p.size(), 100u) << "the run must reach " << to << " s";
-        double sum = 0, squares = 0;
-        int zeros = 0;
-        for (const double v : p) {
-            sum += v;
-            squares += v * v;
-            zeros += v == 0;
-        }
-        const double mean = sum / p.size();
-        const double spread = std::sqrt(std::max(0.0, squares / p.size() - mean * mean)) / mean;
-        const double zeroFraction = static_cast<double>(zeros) / p.size();
-        std::printf("  wall probe over (%.1f, %.1f] s: mean %.0f Pa, std/mean %.2f, %.1f %% zero samples (%zu)\n", from,
-                    to, mean, spread, 100 * zeroFraction, p.size());
-        EXPECT_LT(zeroFraction, 0.05);
-        EXPECT_LT(spread, 0.6);
-        EXPECT_GT(mean, 500);  // the water at the wall is about 0.1 m deep or more by then
+        const metrics::SampleStatistics w = metrics::sampleStatistics(p);
+        std::printf("  wall probe over (%.1f, %.1f] s: mean %.0f Pa, std/mean %.2f, %.1f %% zero samples (%d)\n", from,
+                    to, w.mean, w.noise, 100 * w.zeroFraction, w.samples);
+        EXPECT_LT(w.zeroFraction, 0.05);
+        EXPECT_LT(w.noise, 0.6);
+        EXPECT_GT(w.mean, 500);  // the water at the wall is about 0.1 m deep or more by then
     }
 }
 

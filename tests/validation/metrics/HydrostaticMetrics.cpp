@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "SampleStatistics.hpp"
 #include "formulas/ParticleTypes.h"
 
 namespace mps::metrics {
@@ -40,26 +41,16 @@ Hydrostatic compareWithHydrostatic(const CaseOutput& run, const std::string& pro
         ProbeStatistics p;
         p.height = settings->locations[k][up];
         p.expected = c.physics.rho * g * (water.max[up] - p.height);
-        double sum = 0, squares = 0;
-        int n = 0, zeros = 0;
-        p.lowest = INFINITY;
-        p.highest = -INFINITY;
-        for (std::size_t row = 0; row < series.time.size(); ++row) {
-            if (series.time[row] < from) continue;
-            const double v = series.columns[k][row];
-            sum += v;
-            squares += v * v;
-            zeros += v == 0;
-            p.lowest = std::min(p.lowest, v);
-            p.highest = std::max(p.highest, v);
-            ++n;
-        }
-        if (n > 0) {
-            p.mean = sum / n;
-            p.noise = std::sqrt(std::max(0.0, squares / n - p.mean * p.mean)) / p.mean;
-            p.zeroFraction = static_cast<double>(zeros) / n;
-        }
-        h.samples = n;
+        std::vector<double> values;
+        for (std::size_t row = 0; row < series.time.size(); ++row)
+            if (series.time[row] >= from) values.push_back(series.columns[k][row]);
+        const SampleStatistics window = sampleStatistics(values);
+        p.lowest = window.lowest;
+        p.highest = window.highest;
+        p.mean = window.mean;
+        p.noise = window.noise;
+        p.zeroFraction = window.zeroFraction;
+        h.samples = window.samples;
         h.probes.push_back(p);
     }
     return h;

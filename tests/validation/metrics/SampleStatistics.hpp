@@ -1,0 +1,20 @@
+#pragma once
+// The statistics of a probe's per-step values over a window: their mean, the
+// noise (standard deviation over mean), the range, and the share of samples
+// that are exactly 0 (a negative pressure clamped: the low half of the
+// every-other-step flip of issue 11).
+
+#include <vector>
+
+namespace mps::metrics {
+
+struct SampleStatistics {
+    int samples = 0;
+    double mean = 0, noise = 0;  // 0 where there are no samples
+    double lowest = 0, highest = 0;
+    double zeroFraction = 0;
+};
+
+SampleStatistics sampleStatistics(const std::vector<double>& values);
+
+}  // namespace mps::metrics
