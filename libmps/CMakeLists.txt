@@ -24,6 +24,7 @@ add_library(mps
   mps/PressureSource.cpp
   mps/PressureEquation.cpp
   mps/PressureSolver.cpp
+  mps/Multigrid.cpp
   mps/PressureGradient.cpp
   mps/ParticleSampler.cpp
   mps/Backend.cpp

@@ -6,6 +6,8 @@
 // buffers grow as the run needs and are kept.
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <vector>
 
 #include "DeviceParticles.hpp"
@@ -91,6 +93,7 @@ class DevicePressureEquation {
         program_.fill(flag_, cl_int(0), 1);
         program_.run("doubleUnreached", count_, n(), reached_, diagonalAt_, csr.value, flag_);
         if (m.extrapolatesSurface()) program_.run("takeDirichletValues", count_, n(), equationRow_, rhs, s.real[P]);
+        if (m.solver.preconditioner == "multigrid") aggregateRows(k, s, grid);
     }
 
     // The matrix for the solver: the CSR just assembled, and for matrixFree what its rows are made from.
@@ -98,6 +101,9 @@ class DevicePressureEquation {
                                                   const GridArgs<Real>& grid) const {
         DevicePressureOperator<Real> op;
         op.csr = csr;
+        op.rowCell = rowCell_;
+        op.rowCells = rowCells_;
+        op.dimensions = k.dimensions;
         op.matrixFree = k.model.solver.matrixOperator == "matrixFree";
         if (!op.matrixFree) return op;
         op.x = s.real[X];
@@ -152,6 +158,22 @@ class DevicePressureEquation {
 
   private:
     static Real real(double v) { return static_cast<Real>(v); }
+
+    // The multigrid's level-1 cell of every row (formulas/Multigrid.h): cells of the largest radius from the
+    // domain's low corner, as the cpu's aggregateRows.
+    void aggregateRows(const StepConstants& k, const DeviceParticles<Real>& s, const GridArgs<Real>& grid) {
+        const double size = k.model.largestRadius();
+        for (int d = 0; d < 3; ++d)
+            rowCells_[d] = d < k.dimensions
+                               ? static_cast<cl_int>(std::floor((k.domainMax[d] - k.domainMin[d]) / size)) + 1
+                               : 1;
+        if (!rowCellMade_) {
+            rowCell_ = program_.buffer<cl_int>(count_);
+            rowCellMade_ = true;
+        }
+        program_.run("multigridRowCells", count_, n(), s.real[X], s.real[Y], s.real[Z], equationRow_, grid.x,
+                     grid.y, grid.z, real(size), rowCells_[0], rowCells_[1], rowCells_[2], rowCell_);
+    }
     cl_int n() const { return static_cast<cl_int>(count_); }
 
     DeviceProgram& program_;
@@ -160,6 +182,9 @@ class DevicePressureEquation {
     cl::Buffer source_, rowCount_, diagonalAt_, equationRow_, reached_, flag_;
     cl::Buffer surfaceValue_;  // the surface particles' pressures (formulas/SurfacePressure.h)
     bool surfaceValueFull_ = false;  // one per particle, made by the first assembly that extrapolates
+    cl::Buffer rowCell_;             // preconditioner multigrid: each row's level-1 cell
+    bool rowCellMade_ = false;
+    std::array<cl_int, 3> rowCells_{1, 1, 1};
 };
 
 }  // namespace mps

@@ -1,5 +1,5 @@
 #pragma once
-// CG and BiCGSTAB with Jacobi on the device (linalg.cl; the matrix as
+// CG and BiCGSTAB with Jacobi or multigrid (DeviceMultigrid.hpp) on the device (linalg.cl; the matrix as
 // DevicePressureOperator.hpp has it, CSR or matrix-free), the algorithms of
 // the cpu reference's Eigen solvers: the scalars stay on the device and the
 // host reads back one small block per iteration, the residual, to decide
@@ -8,10 +8,13 @@
 // Real; the solver's vectors are in Acc (double where the device has it).
 // On CPU devices (PARTIAL_PER_ITEM) each reduction and the updates that wait
 // for it are one launch by one work-item: two launches an iteration for CG,
-// four for BiCGSTAB, against five and eight on GPUs.
+// four for BiCGSTAB, against five and eight on GPUs. With multigrid each
+// z = M^-1 r is a V-cycle after the update that made r, as on GPUs.
 
 #include <cmath>
+#include <optional>
 
+#include "DeviceMultigrid.hpp"
 #include "DevicePressureOperator.hpp"
 #include "DeviceProgram.hpp"
 #include "case/MpsSolution.hpp"
@@ -30,7 +33,7 @@ class DevicePressureSolver {
           settings_(settings),
           n_(n),
           groups_(program.partialPerItem ? program.groupsFor(n) * program.workGroup : program.groupsFor(n)),
-          fused_(program.partialPerItem) {
+          fused_(program.partialPerItem && settings.preconditioner != "multigrid") {
         for (cl::Buffer* b :
              {&x_, &b_, &r_, &r0_, &p_, &q_, &s_, &t_, &y_[0], &y_[1], &z_, &inverseDiagonal_})
             *b = program.buffer<Acc>(n);
@@ -54,7 +57,11 @@ class DevicePressureSolver {
         report.solved = true;
         const cl_int n = static_cast<cl_int>(n_);
         program_.run("jacobiInverse", n_, n, A.csr.diagonalAt, A.csr.value,
-                     static_cast<cl_int>(settings_.preconditioner == "Jacobi"), inverseDiagonal_);
+                     static_cast<cl_int>(settings_.preconditioner != "none"), inverseDiagonal_);
+        if (settings_.preconditioner == "multigrid") {
+            if (!multigrid_) multigrid_.emplace(program_, settings_.multigrid, n_, A.rowCells, A.dimensions);
+            multigrid_->setup(A, inverseDiagonal_);
+        }
         report.initialResidual = trueResidual(A, b, x);
         const double target = std::max(settings_.tolerance, settings_.relTol * report.initialResidual);
         if (!(report.initialResidual > target)) {
@@ -65,7 +72,11 @@ class DevicePressureSolver {
         const double stop = target * target * (bb_ > 0 ? bb_ : 1.0);  // on r.r
         const bool cg = settings_.solver == "CG";
         if (cg) {
-            program_.run("precondition", n_, n, r_, inverseDiagonal_, z_, partial_);
+            if (multigrid_) {
+                multigrid_->apply(A, r_, z_);
+                program_.run("residualDots", n_, n, r_, z_, partial_);
+            } else
+                program_.run("precondition", n_, n, r_, inverseDiagonal_, z_, partial_);
             reduce(OP_CG_START);
             program_.run("copyVector", n_, n, z_, p_);
         } else {
@@ -74,6 +85,7 @@ class DevicePressureSolver {
             program_.fill(q_, Acc(0), n_);  // v
             program_.run("bicgDirection", n_, n, scalars_, r_, q_, inverseDiagonal_, p_,
                          y_[0]);  // beta = 0: p = r
+            if (multigrid_) multigrid_->apply(A, p_, y_[0]);
         }
         for (int it = 1; it <= settings_.maxIter; ++it) {
             // BiCGSTAB's y alternates between two buffers: the direction for
@@ -120,6 +132,10 @@ class DevicePressureSolver {
         }
         reduce(OP_CG_ALPHA);
         program_.run("cgUpdate", n_, n, scalars_, p_, q_, inverseDiagonal_, x, r_, z_, partial_);
+        if (multigrid_) {  // z = M^-1 r again, and the sums r.z, r.r of it
+            multigrid_->apply(A, r_, z_);
+            program_.run("residualDots", n_, n, r_, z_, partial_);
+        }
         reduce(OP_CG_BETA);
         program_.run("cgDirection", n_, n, scalars_, z_, p_);
     }
@@ -135,6 +151,7 @@ class DevicePressureSolver {
         else {
             reduce(OP_BICG_ALPHA);
             program_.run("bicgHalfStep", n_, n, scalars_, r_, q_, inverseDiagonal_, s_, z_);
+            if (multigrid_) multigrid_->apply(A, s_, z_);
         }
         multiply(A, z_, t_, s_);
         if (fused_) {
@@ -146,6 +163,7 @@ class DevicePressureSolver {
         program_.run("bicgUpdate", n_, n, scalars_, y, z_, s_, t_, r0_, x, r_, partial_);
         reduce(OP_BICG_RHO);
         program_.run("bicgDirection", n_, n, scalars_, r_, q_, inverseDiagonal_, p_, yNext);
+        if (multigrid_) multigrid_->apply(A, p_, yNext);
     }
 
     void reduce(int operation) {
@@ -153,26 +171,14 @@ class DevicePressureSolver {
                      static_cast<cl_int>(operation), scalars_);
     }
 
-    // Runs a kernel that multiplies by the matrix, with its own arguments after the matrix's: `csrKernel` on
-    // the CSR (linalg.cl), or its twin `matrixFreeKernel` on what the rows are made from (matrixFree.cl).
-    template <class... Rest>
-    void runOnMatrix(const char* csrKernel, const char* matrixFreeKernel, const Operator& A, const Rest&... rest) {
-        const cl_int n = static_cast<cl_int>(n_);
-        if (A.matrixFree)
-            program_.run(matrixFreeKernel, n_, n, A.x, A.y, A.z, A.type, A.surface, A.grid, A.reLaplacian,
-                         A.coefficient, A.equationRow, A.csr.diagonalAt, A.csr.value, rest...);
-        else
-            program_.run(csrKernel, n_, n, A.csr.rowStart, A.csr.column, A.csr.value, rest...);
-    }
-
     // out = A in; partials a.out and out.out.
     void multiply(const Operator& A, const cl::Buffer& in, cl::Buffer& out, const cl::Buffer& a) {
-        runOnMatrix("multiply", "multiplyMatrixFree", A, in, out, a, partial_);
+        runOnMatrix(program_, n_, "multiply", "multiplyMatrixFree", A, in, out, a, partial_);
     }
 
     // r = b - A x; returns |r| / |b| and starts the scalars.
     double trueResidual(const Operator& A, const cl::Buffer& b, const cl::Buffer& x) {
-        runOnMatrix("residual", "residualMatrixFree", A, x, b, r_, partial_);
+        runOnMatrix(program_, n_, "residual", "residualMatrixFree", A, x, b, r_, partial_);
         reduce(OP_RESIDUAL);
         const std::vector<Acc> s = program_.read<Acc>(scalars_, S_COUNT);
         bb_ = static_cast<double>(s[S_BB]);
@@ -188,6 +194,7 @@ class DevicePressureSolver {
     cl::Buffer x_, b_, r_, r0_, p_, q_, s_, t_, y_[2], z_, inverseDiagonal_, partial_, scalars_;
     Acc residual_[2] = {0, 0};  // r.r of the last two iterations, read back without waiting
     cl::Event read_[2];
+    std::optional<DeviceMultigrid<Real, Acc>> multigrid_;  // preconditioner multigrid, made at the first solve
 };
 
 }  // namespace mps

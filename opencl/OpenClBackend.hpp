@@ -9,6 +9,7 @@
 
 #include "case/ControlDict.hpp"
 #include "mps/Backend.hpp"
+#include "mps/Multigrid.hpp"
 
 namespace mps {
 
@@ -33,9 +34,10 @@ std::vector<std::vector<int>> openClNeighbours(const BackendSettings& settings,
                                                const StepConstants& constants, const Particles& particles,
                                                double radius, int cellReach);
 // ... and the device CG/BiCGSTAB on a given system (`p`: guess in, solution out),
-// with `rowLanes` work-items per matrix row (0: the device's choice).
+// with `rowLanes` work-items per matrix row (0: the device's choice); `aggregates`: the rows' cells, for
+// preconditioner multigrid.
 PressureSolveReport openClSolve(const BackendSettings& settings, const PressureSolverSettings& solver,
                                 const PressureSystem& system, std::vector<double>& p,
-                                std::size_t rowLanes = 0);
+                                std::size_t rowLanes = 0, const CellAggregates* aggregates = nullptr);
 
 }  // namespace mps

@@ -42,10 +42,10 @@ std::vector<std::string> programFiles(bool accDouble) {
     if (accDouble) files.push_back("programs/fp64.cl");
     for (const char* f : {"Real.h", "ParticleTypes.h", "Weight.h", "Laplacian.h", "Kinematics.h",
                           "Viscosity.h", "Collision.h", "SurfaceDetection.h", "PressureSource.h",
-                          "PressureEquation.h", "PressureGradient.h", "SurfacePressure.h", "Shifting.h", "StepCheck.h", "WallGuard.h"})
+                          "PressureEquation.h", "PressureGradient.h", "SurfacePressure.h", "Shifting.h", "StepCheck.h", "WallGuard.h", "Multigrid.h"})
         files.push_back(std::string("formulas/") + f);
     for (const char* f : {"SolverSlots.h", "grid.cl", "cells.cl", "scan.cl", "mps.cl", "ppe.cl", "linalg.cl",
-                          "matrixFree.cl", "check.cl", "gather.cl"})
+                          "matrixFree.cl", "multigrid.cl", "check.cl", "gather.cl"})
         files.push_back(std::string("programs/") + f);
     return files;
 }

@@ -52,10 +52,12 @@ std::vector<std::vector<int>> neighboursOnDevice(const DeviceChoice& choice, con
 
 template <class Real, class Acc>
 PressureSolveReport solveOnDevice(const DeviceChoice& choice, const PressureSolverSettings& settings,
-                                  const PressureSystem& sys, std::vector<double>& p, std::size_t rowLanes) {
+                                  const PressureSystem& sys, std::vector<double>& p, std::size_t rowLanes,
+                                  const CellAggregates* aggregates) {
     const std::size_t wg = workGroupFor(choice.device);
     StepConstants k;
     k.model.spacing = 1;
+    if (aggregates) k.dimensions = aggregates->dimensions;
     const std::size_t lanes = rowLanes ? rowLanes : rowLanesFor(choice.device, 2);
     DeviceProgram program(choice.device, programFiles(sizeof(Acc) == 8),
                           buildOptions(k, {}, sizeof(Real) == 8, sizeof(Acc) == 8, wg, lanes), wg);
@@ -76,6 +78,12 @@ PressureSolveReport solveOnDevice(const DeviceChoice& choice, const PressureSolv
     DevicePressureSolver<Real, Acc> solver(program, settings, n);
     DevicePressureOperator<Real> op;
     op.csr = A;
+    if (aggregates) {
+        op.rowCell = program.buffer<cl_int>(n);
+        program.write(op.rowCell, std::vector<cl_int>(aggregates->ofRow.begin(), aggregates->ofRow.end()));
+        op.rowCells = aggregates->cells;
+        op.dimensions = aggregates->dimensions;
+    }
     const PressureSolveReport report = solver.solve(op, b, x);
     const std::vector<Real> solution = program.read<Real>(x, n);
     p.assign(solution.begin(), solution.end());
@@ -94,11 +102,12 @@ std::vector<std::vector<int>> openClNeighbours(const BackendSettings& settings,
 }
 
 PressureSolveReport openClSolve(const BackendSettings& settings, const PressureSolverSettings& solver,
-                                const PressureSystem& system, std::vector<double>& p, std::size_t rowLanes) {
+                                const PressureSystem& system, std::vector<double>& p, std::size_t rowLanes,
+                                const CellAggregates* aggregates) {
     const DeviceChoice choice = chooseDevice(settings);
     if (settings.precision == "double")
-        return solveOnDevice<double, double>(choice, solver, system, p, rowLanes);
-    return solveOnDevice<float, double>(choice, solver, system, p, rowLanes);
+        return solveOnDevice<double, double>(choice, solver, system, p, rowLanes, aggregates);
+    return solveOnDevice<float, double>(choice, solver, system, p, rowLanes, aggregates);
 }
 
 }  // namespace mps

@@ -30,6 +30,7 @@ mps_test(unit_tests unit
   unit/WallGuardTest.cpp
   unit/PressureSourceTest.cpp
   unit/PressureEquationTest.cpp
+  unit/MultigridTest.cpp
   unit/SurfacePressureTest.cpp
   unit/ConservationTest.cpp
   unit/ArgumentsTest.cpp

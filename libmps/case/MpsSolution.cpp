@@ -2,16 +2,37 @@
 
 namespace mps {
 
+namespace {
+
+MultigridSettings readMultigrid(const Dictionary& d) {
+    d.checkKeys({"sweeps", "omega", "coarseCorrection", "maxLevels"});
+    MultigridSettings m;
+    m.sweeps = static_cast<int>(d.getIntegerOr("sweeps", m.sweeps));
+    if (m.sweeps < 1 || m.sweeps > 20) throw InputError(d.lookup("sweeps").where, "sweeps must lie in [1, 20]");
+    m.omega = d.getScalarOr("omega", m.omega);
+    if (!(m.omega > 0 && m.omega <= 1)) throw InputError(d.lookup("omega").where, "omega must lie in (0, 1]");
+    m.coarseCorrection = d.getScalarOr("coarseCorrection", m.coarseCorrection);
+    if (!(m.coarseCorrection > 0 && m.coarseCorrection < 2))
+        throw InputError(d.lookup("coarseCorrection").where, "coarseCorrection must lie in (0, 2)");
+    m.maxLevels = static_cast<int>(d.getIntegerOr("maxLevels", m.maxLevels));
+    if (m.maxLevels < 2 || m.maxLevels > 30)
+        throw InputError(d.lookup("maxLevels").where, "maxLevels must lie in [2, 30]");
+    return m;
+}
+
+}  // namespace
+
 PressureSolverSettings readMpsSolution(const Dictionary& d) {
     d.checkKeys({"solvers"});
     const Dictionary& solvers = d.subDict("solvers");
     solvers.checkKeys({"p"});
     const Dictionary& p = solvers.subDict("p");
-    p.checkKeys({"solver", "preconditioner", "tolerance", "relTol", "maxIter", "operator"});
+    p.checkKeys({"solver", "preconditioner", "tolerance", "relTol", "maxIter", "operator", "multigrid"});
     PressureSolverSettings s;
     s.solver = p.getChoice("solver", {"BiCGSTAB", "CG", "direct"});
     s.where = p.lookup("solver").where;
-    s.preconditioner = p.getChoiceOr("preconditioner", {"none", "Jacobi"}, s.preconditioner);
+    s.preconditioner = p.getChoiceOr("preconditioner", {"none", "Jacobi", "multigrid"}, s.preconditioner);
+    if (p.found("multigrid")) s.multigrid = readMultigrid(p.subDict("multigrid"));
     s.tolerance = p.getScalarOr("tolerance", s.tolerance);
     if (s.tolerance <= 0) throw InputError(p.lookup("tolerance").where, "tolerance must be > 0");
     s.relTol = p.getScalarOr("relTol", s.relTol);

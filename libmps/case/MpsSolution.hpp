@@ -7,9 +7,19 @@
 
 namespace mps {
 
+// `multigrid { ... }` of the p solver, for `preconditioner multigrid;` (mps/Multigrid.hpp): one V-cycle over
+// the particles and the cells of the neighbour grid, as many levels as halving the cells takes.
+struct MultigridSettings {
+    int sweeps = 1;                 // weighted Jacobi sweeps before and after each coarse correction
+    double omega = 0.8;             // the Jacobi weight
+    double coarseCorrection = 1.5;  // the scale of the coarse correction (over-correction, Blaheta 1986)
+    int maxLevels = 12;             // levels, the particles' own included
+};
+
 struct PressureSolverSettings {
     std::string solver = "BiCGSTAB";        // BiCGSTAB | CG | direct
-    std::string preconditioner = "Jacobi";  // none | Jacobi
+    std::string preconditioner = "Jacobi";  // none | Jacobi | multigrid
+    MultigridSettings multigrid;
     double tolerance = 1e-8;
     double relTol = 0;
     int maxIter = 2000;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <type_traits>
 #ifdef MPS_WITH_SUITESPARSE
 #include <Eigen/CholmodSupport>
 #endif
@@ -22,10 +23,37 @@ Eigen::Map<const RowMajorMatrix> matrixOf(const PressureSystem& s) {
     return {n, n, static_cast<int>(s.value.size()), s.rowStart.data(), s.column.data(), s.value.data()};
 }
 
+// Multigrid (Multigrid.hpp) as an Eigen preconditioner: set up from the system and its aggregates before the
+// solve, so that what Eigen hands it (the matrix) is not needed.
+class MultigridPreconditioner {
+  public:
+    using StorageIndex = int;
+    enum { ColsAtCompileTime = Eigen::Dynamic, MaxColsAtCompileTime = Eigen::Dynamic };
+    MultigridPreconditioner() = default;
+    template <class Matrix>
+    explicit MultigridPreconditioner(const Matrix&) {}
+    template <class Matrix>
+    MultigridPreconditioner& analyzePattern(const Matrix&) { return *this; }
+    template <class Matrix>
+    MultigridPreconditioner& factorize(const Matrix&) { return *this; }
+    template <class Matrix>
+    MultigridPreconditioner& compute(const Matrix&) { return *this; }
+    template <class Rhs>
+    Eigen::VectorXd solve(const Rhs& b) const {
+        const Eigen::VectorXd r = b;
+        Eigen::VectorXd z(r.size());
+        multigrid->apply(r.data(), z.data());
+        return z;
+    }
+    Eigen::ComputationInfo info() const { return Eigen::Success; }
+    const Multigrid* multigrid = nullptr;
+};
+
 }  // namespace
 
 struct PressureSolver::Work {
     Eigen::VectorXd x;
+    Multigrid multigrid;
 };
 
 PressureSolver::PressureSolver(const PressureSolverSettings& settings)
@@ -55,17 +83,20 @@ namespace {
 
 template <class Solver>
 void iterate(Solver& solver, const PressureSystem& system, const PressureSolverSettings& settings,
-             double target, Eigen::VectorXd& x) {
+             double target, Eigen::VectorXd& x, const Multigrid* multigrid = nullptr) {
     solver.setTolerance(target);
     solver.setMaxIterations(settings.maxIter);
     solver.compute(matrixOf(system));
+    if constexpr (std::is_same_v<typename Solver::Preconditioner, MultigridPreconditioner>)
+        solver.preconditioner().multigrid = multigrid;
     const Eigen::Map<const Eigen::VectorXd> b(system.rhs.data(), static_cast<Eigen::Index>(system.rows()));
     x = solver.solveWithGuess(b, x);
 }
 
 }  // namespace
 
-PressureSolveReport PressureSolver::solve(const PressureSystem& system, std::vector<double>& p) {
+PressureSolveReport PressureSolver::solve(const PressureSystem& system, std::vector<double>& p,
+                                          const CellAggregates* aggregates) {
     PressureSolveReport report;
     report.solved = true;
     const Eigen::Index n = static_cast<Eigen::Index>(system.rows());
@@ -80,6 +111,12 @@ PressureSolveReport PressureSolver::solve(const PressureSystem& system, std::vec
     Eigen::VectorXd& x = work_->x;
     x = Eigen::Map<const Eigen::VectorXd>(p.data(), n);
     const bool jacobi = settings_.preconditioner == "Jacobi";
+    const bool multigrid = settings_.preconditioner == "multigrid" && settings_.solver != "direct";
+    if (multigrid) {
+        if (!aggregates) throw std::logic_error("the multigrid preconditioner needs the rows' cells");
+        work_->multigrid.setup(system, *aggregates, settings_.multigrid);
+    }
+    const Multigrid* mg = &work_->multigrid;
     if (settings_.solver == "direct") {
 #ifdef MPS_WITH_SUITESPARSE
         // Symmetric: the CSR arrays read as compressed columns are A itself.
@@ -95,7 +132,11 @@ PressureSolveReport PressureSolver::solve(const PressureSystem& system, std::vec
         report.iterations = 1;
 #endif
     } else if (settings_.solver == "CG") {
-        if (jacobi) {
+        if (multigrid) {
+            Eigen::ConjugateGradient<RowMajorMatrix, Eigen::Lower | Eigen::Upper, MultigridPreconditioner> cg;
+            iterate(cg, system, settings_, target, x, mg);
+            report.iterations = static_cast<int>(cg.iterations());
+        } else if (jacobi) {
             Eigen::ConjugateGradient<RowMajorMatrix, Eigen::Lower | Eigen::Upper,
                                      Eigen::DiagonalPreconditioner<double>>
                 cg;
@@ -109,7 +150,11 @@ PressureSolveReport PressureSolver::solve(const PressureSystem& system, std::vec
             report.iterations = static_cast<int>(cg.iterations());
         }
     } else {
-        if (jacobi) {
+        if (multigrid) {
+            Eigen::BiCGSTAB<RowMajorMatrix, MultigridPreconditioner> bicgstab;
+            iterate(bicgstab, system, settings_, target, x, mg);
+            report.iterations = static_cast<int>(bicgstab.iterations());
+        } else if (jacobi) {
             Eigen::BiCGSTAB<RowMajorMatrix, Eigen::DiagonalPreconditioner<double>> bicgstab;
             iterate(bicgstab, system, settings_, target, x);
             report.iterations = static_cast<int>(bicgstab.iterations());

@@ -1,6 +1,6 @@
 #pragma once
 // Solves the pressure system with the solver of system/mpsSolution: Eigen's
-// BiCGSTAB or CG (preconditioner none or Jacobi), or SuiteSparse CHOLMOD
+// BiCGSTAB or CG (preconditioner none, Jacobi or multigrid), or SuiteSparse CHOLMOD
 // (`direct`, the exact reference; A is symmetric positive definite).
 // Residuals are |b - A p| / |b|; the iteration stops at
 // max(tolerance, relTol * initial residual). The previous pressure is the
@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "case/MpsSolution.hpp"
+#include "mps/Multigrid.hpp"
 #include "mps/PressureSystem.hpp"
 #include "mps/StepReport.hpp"
 
@@ -20,8 +21,9 @@ class PressureSolver {
     explicit PressureSolver(const PressureSolverSettings& settings);
     ~PressureSolver();
 
-    // `p` holds the initial guess and receives the solution.
-    PressureSolveReport solve(const PressureSystem& system, std::vector<double>& p);
+    // `p` holds the initial guess and receives the solution. `aggregates`: the rows' cells, for multigrid.
+    PressureSolveReport solve(const PressureSystem& system, std::vector<double>& p,
+                              const CellAggregates* aggregates = nullptr);
 
   private:
     struct Work;

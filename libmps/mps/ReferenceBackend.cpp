@@ -96,6 +96,14 @@ void ReferenceBackend::assemblePressureEquation() {
 }
 
 PressureSolveReport ReferenceBackend::solvePressure() {
+    const StepConstants& k = constants();
+    if (k.model.solver.preconditioner == "multigrid") {
+        aggregates_ = aggregateRows(state_.x, state_.y, state_.z, system_.inEquation, k.domainMin, k.domainMax,
+                                    k.model.largestRadius(), k.dimensions);
+        PressureSolveReport report = solver_->solve(system_, state_.p, &aggregates_);
+        report.matrixEntries = system_.value.size();
+        return report;
+    }
     PressureSolveReport report = solver_->solve(system_, state_.p);
     report.matrixEntries = system_.value.size();
     return report;

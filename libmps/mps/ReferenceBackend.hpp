@@ -61,6 +61,7 @@ class ReferenceBackend : public Backend {
     std::array<std::vector<double>, 3> corrected_;  // positions before the last pressure correction
     std::vector<double> numberDensity_, source_, surfacePressure_;
     PressureSystem system_;
+    CellAggregates aggregates_;  // for the multigrid preconditioner
     std::optional<PressureSolver> solver_;
 };
 

@@ -145,6 +145,19 @@ __kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1))) void preconditi
     groupSums(rz, rr, sa, sb, partial);
 }
 
+/* Partials r.z and r.r of a z made by another preconditioner (multigrid). */
+__kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1))) void residualDots(
+    const int n, __global const mps_acc* r, __global const mps_acc* z, __global mps_acc* partial) {
+    __local mps_acc sa[WORK_GROUP], sb[WORK_GROUP];
+    const int i = get_global_id(0);
+    mps_acc rz = 0, rr = 0;
+    if (i < n) {
+        rz = r[i] * z[i];
+        rr = r[i] * r[i];
+    }
+    groupSums(rz, rr, sa, sb, partial);
+}
+
 __kernel void copyVector(const int n, __global const mps_acc* from, __global mps_acc* to) {
     const int i = get_global_id(0);
     if (i < n) to[i] = from[i];

@@ -150,18 +150,25 @@ TEST(OpenClBackend, SolversAgreeWithTheDirectSolve) {
     double norm = 0;
     for (double v : want) norm += v * v;
     norm = std::sqrt(norm);
+    // The multigrid's aggregates from the particles (where they are after the step: any cells will do).
+    Particles after = s.particles;
+    reference.getState(after);
+    const CellAggregates aggregates = aggregateRows(after.x, after.y, after.z, sys.inEquation, s.k.domainMin,
+                                                    s.k.domainMax, s.k.model.largestRadius(), s.k.dimensions);
     // Lanes per matrix row: the device's choice, and the GPU layouts (1 row in 8 or 32 work-items).
     for (std::size_t lanes : {0, 8, 32})
         for (const char* precision : {"double", "single"})
-            for (const char* solver : {"BiCGSTAB", "CG"}) {
-                SCOPED_TRACE(std::to_string(lanes) + " lanes per row");
+            for (const char* solver : {"BiCGSTAB", "CG"})
+              for (const char* preconditioner : {"Jacobi", "multigrid"}) {
+                SCOPED_TRACE(std::to_string(lanes) + " lanes per row, " + preconditioner);
                 PressureSolverSettings settings;
                 settings.solver = solver;
+                settings.preconditioner = preconditioner;
                 // single: the matrix is stored in float, the solver's vectors in double.
                 settings.tolerance = 1e-10;
                 settings.maxIter = 5000;
                 std::vector<double> p(sys.rows(), 0.0);
-                const PressureSolveReport r = openClSolve(device(precision), settings, sys, p, lanes);
+                const PressureSolveReport r = openClSolve(device(precision), settings, sys, p, lanes, &aggregates);
                 EXPECT_TRUE(r.converged) << precision << " " << solver << " residual " << r.finalResidual;
                 EXPECT_NEAR(r.initialResidual, 1.0, 1e-6);
                 if (std::string(precision) == "double")
@@ -256,6 +263,32 @@ TEST(OpenClBackend, MatrixFreeStepsMatchTheReference) {
     EXPECT_LT(f.pressure, 1e-2);
     const Difference t =
         runBoth(matrixFree(CaseSetup(test::writeCase("opencl-3d-matrix-free", movingTank3D()))), 30, 5e-4, "double");
+    EXPECT_LT(t.position, 1e-9);
+    EXPECT_LT(t.velocity, 1e-6);
+    EXPECT_LT(t.pressure, 1e-5);
+}
+
+// `preconditioner multigrid;` (DeviceMultigrid.hpp, mps/Multigrid.hpp) on both backends: the same steps as
+// the reference within the bounds of the Jacobi tests above, with CG in 2D (double and single; the dam break
+// with the matrix-free product) and BiCGSTAB in 3D with a moving wall.
+static CaseSetup multigrid(CaseSetup s, const std::string& solver) {
+    s.k.model.solver.preconditioner = "multigrid";
+    s.k.model.solver.solver = solver;
+    return s;
+}
+
+TEST(OpenClBackend, MultigridStepsMatchTheReference) {
+    const CaseSetup damBreak = multigrid(solvedTo(1e-8, CaseSetup(tutorial("damBreak2D"))), "CG");
+    const Difference d = runBoth(damBreak, 40, 2e-4, "double");
+    EXPECT_LT(d.position, 2e-8);
+    EXPECT_LT(d.velocity, 1e-6);
+    EXPECT_LT(d.pressure, 1e-5);
+    const Difference f = runBoth(matrixFree(damBreak), 40, 2e-4, "single");
+    EXPECT_LT(f.position, 1e-3);
+    EXPECT_LT(f.velocity, 1e-2);
+    EXPECT_LT(f.pressure, 1e-2);
+    const Difference t = runBoth(
+        multigrid(CaseSetup(test::writeCase("opencl-3d-multigrid", movingTank3D())), "BiCGSTAB"), 30, 5e-4, "double");
     EXPECT_LT(t.position, 1e-9);
     EXPECT_LT(t.velocity, 1e-6);
     EXPECT_LT(t.pressure, 1e-5);

@@ -153,6 +153,35 @@ TEST(Case, TheOperatorIsCsrUnlessMatrixFreeIsAsked) {
     EXPECT_EQ(readCase(test::writeCase("case-operator-set", files)).pressureSolver.matrixOperator, "matrixFree");
 }
 
+TEST(Case, MultigridSettingsAreReadAndChecked) {
+    auto files = test::smallCase2D();
+    files["system/mpsSolution"] =
+        "solvers { p { solver CG; preconditioner multigrid;\n"
+        "multigrid { sweeps 2; omega 0.7; coarseCorrection 1.2; maxLevels 4; } } }\n";
+    const PressureSolverSettings s = readCase(test::writeCase("case-multigrid", files)).pressureSolver;
+    EXPECT_EQ(s.preconditioner, "multigrid");
+    EXPECT_EQ(s.multigrid.sweeps, 2);
+    EXPECT_EQ(s.multigrid.omega, 0.7);
+    EXPECT_EQ(s.multigrid.coarseCorrection, 1.2);
+    EXPECT_EQ(s.multigrid.maxLevels, 4);
+    files["system/mpsSolution"] = "solvers { p { solver CG; preconditioner multigrid; } }\n";
+    const MultigridSettings defaults = readCase(test::writeCase("case-multigrid-default", files)).pressureSolver.multigrid;
+    EXPECT_EQ(defaults.sweeps, 1);
+    EXPECT_EQ(defaults.coarseCorrection, 1.5);
+    for (const auto& [entry, message] : std::vector<std::pair<std::string, std::string>>{
+             {"sweeps 0;", "sweeps must lie in [1, 20]"},
+             {"omega 1.5;", "omega must lie in (0, 1]"},
+             {"coarseCorrection 2;", "coarseCorrection must lie in (0, 2)"},
+             {"maxLevels 1;", "maxLevels must lie in [2, 30]"},
+             {"smoother GaussSeidel;", "unknown keyword 'smoother'"}}) {
+        files["system/mpsSolution"] =
+            "solvers { p { solver CG; preconditioner multigrid;\nmultigrid { " + entry + " } } }\n";
+        const std::string error = caseError(files, "case-multigrid-bad");
+        EXPECT_NE(error.find("system/mpsSolution:2"), std::string::npos) << error;
+        EXPECT_NE(error.find(message), std::string::npos) << error;
+    }
+}
+
 TEST(CaseErrors, SyntaxErrorNamesFileAndLine) {
     auto files = test::smallCase2D();
     files["system/particleDict"] = "dimensions 2;\nspacing 0.01\nregions { }\n";

@@ -1,0 +1,152 @@
+#pragma once
+// The multigrid preconditioner on the device (multigrid.cl): the V-cycle of
+// the cpu's mps/Multigrid.hpp, set up from the assembled CSR at every
+// solve and applied with launches only: nothing is read back. The rows of
+// each level-1 cell are found by a counting sort of the rows by cell (the
+// neighbour search's scatterToCells and sortWithinCells), so the aggregates
+// need not be the neighbour grid's cells and a system given without
+// particles (the solver's test entry) takes the same path.
+
+#include <vector>
+
+#include "DevicePressureOperator.hpp"
+#include "DeviceProgram.hpp"
+#include "DeviceScan.hpp"
+#include "case/MpsSolution.hpp"
+
+namespace mps {
+
+template <class Real, class Acc>
+class DeviceMultigrid {
+  public:
+    using Operator = DevicePressureOperator<Real>;
+
+    DeviceMultigrid(DeviceProgram& program, const MultigridSettings& settings, std::size_t n,
+                    const std::array<cl_int, 3>& cells, int dimensions)
+        : program_(program), settings_(settings), n_(n), stencil_(dimensions == 3 ? 27 : 9) {
+        levels_.emplace_back();
+        levels_.back().cells = cells;
+        while (static_cast<int>(levels_.size()) + 1 < settings.maxLevels && levels_.back().count() > 1) {
+            Level coarse = levels_.back();
+            for (int d = 0; d < dimensions; ++d) coarse.cells[d] = (coarse.cells[d] + 1) / 2;
+            levels_.push_back(coarse);
+        }
+        for (Level& L : levels_) {
+            L.stencil = program.buffer<Acc>(L.count() * stencil_);
+            for (cl::Buffer* b : {&L.inverseDiagonal, &L.r, &L.e, &L.t}) *b = program.buffer<Acc>(L.count());
+        }
+        const std::size_t cells1 = levels_.front().count();
+        rowStencil_ = program.buffer<Acc>(n * stencil_);
+        t_ = program.buffer<Acc>(n);
+        partial_ = program.buffer<Acc>(2 * (program.partialPerItem ? program.groupsFor(n) * program.workGroup
+                                                                    : program.groupsFor(n)));
+        key_ = program.buffer<cl_int>(n);
+        order_ = program.buffer<cl_int>(n);
+        identity_ = program.buffer<cl_int>(n);
+        program.run("multigridIdentity", n, count(), identity_);
+        perCell_ = program.buffer<cl_int>(cells1 + 2);  // one bin past the cells for the rows off the equation
+        cellStart_ = program.buffer<cl_int>(cells1 + 2);
+        fill_ = program.buffer<cl_int>(cells1 + 1);
+    }
+
+    int levels() const { return static_cast<int>(levels_.size()) + 1; }
+
+    // The hierarchy of the matrix A; `inverseDiagonal` is A's, as Jacobi has it.
+    void setup(const Operator& A, const cl::Buffer& inverseDiagonal) {
+        inverseDiagonal_ = inverseDiagonal;
+        rowCell_ = A.rowCell;
+        const Level& first = levels_.front();
+        const cl_int cells1 = static_cast<cl_int>(first.count());
+        program_.fill(perCell_, cl_int(0), first.count() + 2);
+        program_.fill(fill_, cl_int(0), first.count() + 1);
+        program_.run("multigridCountRows", n_, count(), rowCell_, cells1, key_, perCell_);
+        scan_.exclusive(program_, perCell_, cellStart_, first.count() + 2);
+        program_.run("scatterToCells", n_, count(), key_, cellStart_, fill_, order_);
+        program_.run("sortWithinCells", first.count(), cells1, cellStart_, identity_, order_);
+        program_.run("multigridRowStencils", n_, count(), A.csr.rowStart, A.csr.column, A.csr.value, rowCell_,
+                     first.cells[1], first.cells[2], rowStencil_);
+        program_.run("multigridFirstStencils", first.count(), cells1, count(), cellStart_, order_, rowStencil_,
+                     first.stencil, first.inverseDiagonal);
+        for (std::size_t l = 1; l < levels_.size(); ++l) {
+            const Level &fine = levels_[l - 1], &coarse = levels_[l];
+            program_.run("multigridCoarsen", coarse.count(), static_cast<cl_int>(coarse.count()), fine.cells[0],
+                         fine.cells[1], fine.cells[2], coarse.cells[1], coarse.cells[2], fine.stencil,
+                         coarse.stencil, coarse.inverseDiagonal);
+        }
+    }
+
+    // z = M^-1 r, one V-cycle.
+    void apply(const Operator& A, const cl::Buffer& r, cl::Buffer& z) {
+        const Acc omega = static_cast<Acc>(settings_.omega), scale = static_cast<Acc>(settings_.coarseCorrection);
+        const Level& first = levels_.front();
+        program_.run("multigridJacobiStart", n_, count(), omega, inverseDiagonal_, r, z);
+        for (int s = 1; s < settings_.sweeps; ++s) sweepRows(A, r, z);
+        residualOfRows(A, r, z);
+        program_.run("multigridRestrictRows", first.count(), static_cast<cl_int>(first.count()), cellStart_, order_,
+                     t_, first.r);
+        cycle(0);
+        program_.run("multigridProlongRows", n_, count(), rowCell_, scale, first.e, z);
+        for (int s = 0; s < settings_.sweeps; ++s) sweepRows(A, r, z);
+    }
+
+  private:
+    struct Level {
+        std::array<cl_int, 3> cells;
+        cl::Buffer stencil, inverseDiagonal, r, e, t;
+        std::size_t count() const { return static_cast<std::size_t>(cells[0]) * cells[1] * cells[2]; }
+    };
+
+    cl_int count() const { return static_cast<cl_int>(n_); }
+
+    void residualOfRows(const Operator& A, const cl::Buffer& r, const cl::Buffer& z) {
+        runOnMatrix(program_, n_, "residual", "residualMatrixFree", A, z, r, t_, partial_);
+    }
+
+    void sweepRows(const Operator& A, const cl::Buffer& r, cl::Buffer& z) {
+        residualOfRows(A, r, z);
+        program_.run("multigridJacobiAdd", n_, count(), static_cast<Acc>(settings_.omega), inverseDiagonal_, t_, z);
+    }
+
+    void residualOfCells(const Level& L) {
+        program_.run("multigridCellResidual", L.count(), static_cast<cl_int>(L.count()), L.cells[0], L.cells[1],
+                     L.cells[2], L.stencil, L.e, L.r, L.t);
+    }
+
+    void sweepCells(Level& L) {
+        residualOfCells(L);
+        program_.run("multigridJacobiAdd", L.count(), static_cast<cl_int>(L.count()),
+                     static_cast<Acc>(settings_.omega), L.inverseDiagonal, L.t, L.e);
+    }
+
+    // levels_[l].e from levels_[l].r.
+    void cycle(std::size_t l) {
+        Level& L = levels_[l];
+        const cl_int cells = static_cast<cl_int>(L.count());
+        program_.run("multigridJacobiStart", L.count(), cells, static_cast<Acc>(settings_.omega), L.inverseDiagonal,
+                     L.r, L.e);
+        if (l + 1 == levels_.size()) {
+            for (int s = 1; s < 2 * settings_.sweeps; ++s) sweepCells(L);
+            return;
+        }
+        for (int s = 1; s < settings_.sweeps; ++s) sweepCells(L);
+        residualOfCells(L);
+        Level& C = levels_[l + 1];
+        program_.run("multigridRestrictCells", C.count(), static_cast<cl_int>(C.count()), L.cells[0], L.cells[1],
+                     L.cells[2], C.cells[1], C.cells[2], L.t, C.r);
+        cycle(l + 1);
+        program_.run("multigridProlongCells", L.count(), cells, L.cells[1], L.cells[2], C.cells[1], C.cells[2],
+                     static_cast<Acc>(settings_.coarseCorrection), C.e, L.e);
+        for (int s = 0; s < settings_.sweeps; ++s) sweepCells(L);
+    }
+
+    DeviceProgram& program_;
+    MultigridSettings settings_;
+    std::size_t n_;
+    int stencil_;
+    std::vector<Level> levels_;  // level 1 first
+    DeviceScan scan_;
+    cl::Buffer rowStencil_, t_, partial_, key_, order_, identity_, perCell_, cellStart_, fill_;
+    cl::Buffer inverseDiagonal_, rowCell_;  // of the matrix set up
+};
+
+}  // namespace mps

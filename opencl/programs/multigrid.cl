@@ -1,0 +1,197 @@
+/* The multigrid preconditioner on the device (DeviceMultigrid.hpp), the cpu's
+ * mps/Multigrid.cpp kernel by kernel; the grids and stencils are those of
+ * formulas/Multigrid.h. Per step: multigridRowCells (the level-1 cell of each
+ * row, from its position) -> multigridCountRows, scan, scatterToCells,
+ * sortWithinCells (each cell's rows, by row) -> multigridRowStencils (each
+ * row's entries summed by the cell of their column) ->
+ * multigridFirstStencils (level 1's Galerkin operator) -> multigridCoarsen
+ * per coarser level. Per V-cycle: multigridJacobiStart / multigridJacobiAdd
+ * (the sweeps; the rows' residual is linalg.cl's or matrixFree.cl's),
+ * multigridRestrictRows / multigridRestrictCells down, multigridCellResidual on
+ * the cells, multigridProlongRows / multigridProlongCells up. Every sum is
+ * taken in a fixed order, so the cycle is the same from run to run. Vectors
+ * and stencils are in mps_acc. */
+
+#define STENCIL_ (DIM == 3 ? 27 : 9)
+
+MPS_INLINE int mgCellAt(const int cx, const int cy, const int cz, const int ny, const int nz) {
+    return (cx * ny + cy) * nz + cz;
+}
+
+/* The level-1 cell of each row: cells `cellSize` wide from the grid's corner, -1 for a row off the equation. */
+__kernel void multigridRowCells(const int count, __global const REAL* x, __global const REAL* y,
+                                __global const REAL* z, __global const int* equationRow, const REAL gridX,
+                                const REAL gridY, const REAL gridZ, const REAL cellSize, const int nx,
+                                const int ny, const int nz, __global int* rowCell) {
+    const int i = get_global_id(0);
+    if (i >= count) return;
+    rowCell[i] = equationRow[i] ? cellKey(x[i], y[i], z[i], gridX, gridY, gridZ, cellSize, nx, ny, nz) : -1;
+}
+
+/* The bin of each row for the counting sort: its cell, or `cells` (one bin past the last) off the equation. */
+__kernel void multigridCountRows(const int count, __global const int* rowCell, const int cells, __global int* key,
+                                 __global int* perCell) {
+    const int i = get_global_id(0);
+    if (i >= count) return;
+    const int k = rowCell[i] >= 0 ? rowCell[i] : cells;
+    key[i] = k;
+    atomic_inc(&perCell[k]);
+}
+
+__kernel void multigridIdentity(const int count, __global int* id) {
+    const int i = get_global_id(0);
+    if (i < count) id[i] = i;
+}
+
+MPS_INLINE void mgCoordinates(const int c, const int ny, const int nz, int* cx, int* cy, int* cz) {
+    *cx = c / (ny * nz);
+    *cy = (c / nz) % ny;
+    *cz = c % nz;
+}
+
+/* rowStencil[k count + i]: the entries of row i whose column lies in the level-1 cell at offset k from row i's
+ * (all 0 for a row off the equation). The Laplacian radius is at most a cell, so offsets lie in {-1, 0, 1}^DIM;
+ * clamped as on the cpu, for particles outside the domain that share its edge cells. */
+__kernel void multigridRowStencils(const int count, __global const int* rowStart, __global const int* column,
+                                   __global const REAL* value, __global const int* rowCell, const int ny,
+                                   const int nz, __global mps_acc* rowStencil) {
+    const int i = get_global_id(0);
+    if (i >= count) return;
+    mps_acc sums[STENCIL_];
+    for (int k = 0; k < STENCIL_; ++k) sums[k] = 0;
+    const int a = rowCell[i];
+    if (a >= 0) {
+        int ax, ay, az;
+        mgCoordinates(a, ny, nz, &ax, &ay, &az);
+        for (int e = rowStart[i]; e < rowStart[i + 1]; ++e) {
+            const int b = rowCell[column[e]];
+            if (b < 0) continue;
+            int bx, by, bz;
+            mgCoordinates(b, ny, nz, &bx, &by, &bz);
+            sums[mps_stencil_entry(clamp(bx - ax, -1, 1), clamp(by - ay, -1, 1), clamp(bz - az, -1, 1), DIM)] +=
+                value[e];
+        }
+    }
+    for (int k = 0; k < STENCIL_; ++k) rowStencil[k * count + i] = sums[k];
+}
+
+MPS_INLINE void mgWriteStencil(const int c, const mps_acc* sums, __global mps_acc* stencil,
+                               __global mps_acc* inverseDiagonal) {
+    for (int k = 0; k < STENCIL_; ++k) stencil[c * STENCIL_ + k] = sums[k];
+    const mps_acc d = sums[mps_stencil_entry(0, 0, 0, DIM)];
+    inverseDiagonal[c] = d > 0 ? 1 / d : 0; /* 0: a cell without rows of the equation */
+}
+
+/* Level 1's operator: each cell's rows' stencils summed, its rows at [cellStart[c], cellStart[c + 1]) of order. */
+__kernel void multigridFirstStencils(const int cells, const int count, __global const int* cellStart,
+                                     __global const int* order, __global const mps_acc* rowStencil,
+                                     __global mps_acc* stencil, __global mps_acc* inverseDiagonal) {
+    const int c = get_global_id(0);
+    if (c >= cells) return;
+    mps_acc sums[STENCIL_];
+    for (int k = 0; k < STENCIL_; ++k) sums[k] = 0;
+    for (int m = cellStart[c]; m < cellStart[c + 1]; ++m)
+        for (int k = 0; k < STENCIL_; ++k) sums[k] += rowStencil[k * count + order[m]];
+    mgWriteStencil(c, sums, stencil, inverseDiagonal);
+}
+
+/* A coarser level's operator: the entries of the cell's 2^DIM children, each moved to the offset between the
+ * halved cells of its two ends. */
+__kernel void multigridCoarsen(const int cells, const int fx, const int fy, const int fz, const int cy,
+                               const int cz, __global const mps_acc* fine, __global mps_acc* stencil,
+                               __global mps_acc* inverseDiagonal) {
+    const int c = get_global_id(0);
+    if (c >= cells) return;
+    int x, y, z;
+    mgCoordinates(c, cy, cz, &x, &y, &z);
+    mps_acc sums[STENCIL_];
+    for (int k = 0; k < STENCIL_; ++k) sums[k] = 0;
+    for (int ix = 2 * x; ix < min(2 * x + 2, fx); ++ix)
+        for (int iy = 2 * y; iy < min(2 * y + 2, fy); ++iy)
+            for (int iz = 2 * z; iz < min(2 * z + 2, fz); ++iz) {
+                const int f = mgCellAt(ix, iy, iz, fy, fz);
+                for (int k = 0; k < STENCIL_; ++k) {
+                    const mps_acc a = fine[f * STENCIL_ + k];
+                    if (a == 0) continue;
+                    int ox, oy, oz;
+                    mps_stencil_offset(k, DIM, &ox, &oy, &oz);
+                    sums[mps_stencil_entry(mps_coarse_offset(ix, ox), mps_coarse_offset(iy, oy),
+                                           mps_coarse_offset(iz, oz), DIM)] += a;
+                }
+            }
+    mgWriteStencil(c, sums, stencil, inverseDiagonal);
+}
+
+/* z = omega D^-1 r: a Jacobi sweep from zero. */
+__kernel void multigridJacobiStart(const int n, const mps_acc omega, __global const mps_acc* inverseDiagonal,
+                                   __global const mps_acc* r, __global mps_acc* z) {
+    const int i = get_global_id(0);
+    if (i < n) z[i] = omega * inverseDiagonal[i] * r[i];
+}
+
+/* z += omega D^-1 t, t the residual r - A z: a Jacobi sweep. */
+__kernel void multigridJacobiAdd(const int n, const mps_acc omega, __global const mps_acc* inverseDiagonal,
+                                 __global const mps_acc* t, __global mps_acc* z) {
+    const int i = get_global_id(0);
+    if (i < n) z[i] += omega * inverseDiagonal[i] * t[i];
+}
+
+/* t = b - A x on a level's cells. */
+__kernel void multigridCellResidual(const int cells, const int nx, const int ny, const int nz,
+                                    __global const mps_acc* stencil, __global const mps_acc* x,
+                                    __global const mps_acc* b, __global mps_acc* t) {
+    const int c = get_global_id(0);
+    if (c >= cells) return;
+    int cx, cy, cz;
+    mgCoordinates(c, ny, nz, &cx, &cy, &cz);
+    mps_acc ax = 0;
+    for (int k = 0; k < STENCIL_; ++k) {
+        int ox, oy, oz;
+        mps_stencil_offset(k, DIM, &ox, &oy, &oz);
+        const int jx = cx + ox, jy = cy + oy, jz = cz + oz;
+        if (jx < 0 || jy < 0 || jz < 0 || jx >= nx || jy >= ny || jz >= nz) continue;
+        ax += stencil[c * STENCIL_ + k] * x[mgCellAt(jx, jy, jz, ny, nz)];
+    }
+    t[c] = b[c] - ax;
+}
+
+/* The level-1 residual: each cell's rows' residuals summed (P^T t). */
+__kernel void multigridRestrictRows(const int cells, __global const int* cellStart, __global const int* order,
+                                    __global const mps_acc* t, __global mps_acc* r) {
+    const int c = get_global_id(0);
+    if (c >= cells) return;
+    mps_acc sum = 0;
+    for (int m = cellStart[c]; m < cellStart[c + 1]; ++m) sum += t[order[m]];
+    r[c] = sum;
+}
+
+/* z += scale e of the row's cell (P e), on the rows of the equation. */
+__kernel void multigridProlongRows(const int count, __global const int* rowCell, const mps_acc scale,
+                                   __global const mps_acc* e, __global mps_acc* z) {
+    const int i = get_global_id(0);
+    if (i < count && rowCell[i] >= 0) z[i] += scale * e[rowCell[i]];
+}
+
+/* A coarser level's residual: the residuals of the cell's children summed. */
+__kernel void multigridRestrictCells(const int cells, const int fx, const int fy, const int fz, const int cy,
+                                     const int cz, __global const mps_acc* t, __global mps_acc* r) {
+    const int c = get_global_id(0);
+    if (c >= cells) return;
+    int x, y, z;
+    mgCoordinates(c, cy, cz, &x, &y, &z);
+    mps_acc sum = 0;
+    for (int ix = 2 * x; ix < min(2 * x + 2, fx); ++ix)
+        for (int iy = 2 * y; iy < min(2 * y + 2, fy); ++iy)
+            for (int iz = 2 * z; iz < min(2 * z + 2, fz); ++iz) sum += t[mgCellAt(ix, iy, iz, fy, fz)];
+    r[c] = sum;
+}
+
+/* e += scale e_coarse of the cell's parent. */
+__kernel void multigridProlongCells(const int cells, const int fy, const int fz, const int cy, const int cz,
+                                    const mps_acc scale, __global const mps_acc* coarse, __global mps_acc* e) {
+    const int f = get_global_id(0);
+    if (f >= cells) return;
+    int x, y, z;
+    mgCoordinates(f, fy, fz, &x, &y, &z);
+    e[f] += scale * coarse[mgCellAt(x >> 1, y >> 1, z >> 1, cy, cz)];
+}
