@@ -31,13 +31,21 @@ class DeviceMultigrid {
             for (int d = 0; d < dimensions; ++d) coarse.cells[d] = (coarse.cells[d] + 1) / 2;
             levels_.push_back(coarse);
         }
+        // The levels' cells packed one after the other, and their table for the one-launch cycle.
+        std::vector<cl_int> table;
+        std::size_t total = 0;
         for (Level& L : levels_) {
-            L.stencil = program.buffer<Acc>(L.count() * stencil_);
-            for (cl::Buffer* b : {&L.inverseDiagonal, &L.r, &L.e, &L.t}) *b = program.buffer<Acc>(L.count());
+            L.offset = static_cast<cl_int>(total);
+            total += L.count();
+            table.insert(table.end(), {L.cells[0], L.cells[1], L.cells[2], L.offset});
         }
+        stencils_ = program.buffer<Acc>(total * stencil_);
+        for (cl::Buffer* b : {&inverseDiagonals_, &r_, &e_, &t_}) *b = program.buffer<Acc>(total);
+        table_ = program.buffer<cl_int>(table.size());
+        program.write(table_, table);
         const std::size_t cells1 = levels_.front().count();
         rowStencil_ = program.buffer<Acc>(n * stencil_);
-        t_ = program.buffer<Acc>(n);
+        rowResidual_ = program.buffer<Acc>(n);
         partial_ = program.buffer<Acc>(2 * (program.partialPerItem ? program.groupsFor(n) * program.workGroup
                                                                     : program.groupsFor(n)));
         key_ = program.buffer<cl_int>(n);
@@ -66,12 +74,12 @@ class DeviceMultigrid {
         program_.run("multigridRowStencils", n_, count(), A.csr.rowStart, A.csr.column, A.csr.value, rowCell_,
                      first.cells[1], first.cells[2], rowStencil_);
         program_.run("multigridFirstStencils", first.count(), cells1, count(), cellStart_, order_, rowStencil_,
-                     first.stencil, first.inverseDiagonal);
+                     stencils_, inverseDiagonals_);
         for (std::size_t l = 1; l < levels_.size(); ++l) {
             const Level &fine = levels_[l - 1], &coarse = levels_[l];
-            program_.run("multigridCoarsen", coarse.count(), static_cast<cl_int>(coarse.count()), fine.cells[0],
-                         fine.cells[1], fine.cells[2], coarse.cells[1], coarse.cells[2], fine.stencil,
-                         coarse.stencil, coarse.inverseDiagonal);
+            program_.run("multigridCoarsen", coarse.count(), coarse.size(), fine.cells[0], fine.cells[1],
+                         fine.cells[2], fine.offset, coarse.cells[1], coarse.cells[2], coarse.offset, stencils_,
+                         inverseDiagonals_);
         }
     }
 
@@ -79,63 +87,67 @@ class DeviceMultigrid {
     void apply(const Operator& A, const cl::Buffer& r, cl::Buffer& z) {
         const Acc omega = static_cast<Acc>(settings_.omega), scale = static_cast<Acc>(settings_.coarseCorrection);
         const Level& first = levels_.front();
-        program_.run("multigridJacobiStart", n_, count(), omega, inverseDiagonal_, r, z);
+        program_.run("multigridJacobiStart", n_, count(), cl_int(0), omega, inverseDiagonal_, r, z);
         for (int s = 1; s < settings_.sweeps; ++s) sweepRows(A, r, z);
         residualOfRows(A, r, z);
-        program_.run("multigridRestrictRows", first.count(), static_cast<cl_int>(first.count()), cellStart_, order_,
-                     t_, first.r);
-        cycle(0);
-        program_.run("multigridProlongRows", n_, count(), rowCell_, scale, first.e, z);
+        program_.run("multigridRestrictRows", first.count(), first.size(), cellStart_, order_, rowResidual_, r_);
+        if (program_.partialPerItem)  // a CPU device: the cells' cycle in one launch
+            program_.run("multigridCellCycle", 1, static_cast<cl_int>(levels_.size()), table_, omega, scale,
+                         static_cast<cl_int>(settings_.sweeps), stencils_, inverseDiagonals_, r_, e_, t_);
+        else
+            cycle(0);
+        program_.run("multigridProlongRows", n_, count(), rowCell_, scale, e_, z);
         for (int s = 0; s < settings_.sweeps; ++s) sweepRows(A, r, z);
     }
 
   private:
     struct Level {
         std::array<cl_int, 3> cells;
-        cl::Buffer stencil, inverseDiagonal, r, e, t;
+        cl_int offset = 0;  // of its cells in the packed buffers
         std::size_t count() const { return static_cast<std::size_t>(cells[0]) * cells[1] * cells[2]; }
+        cl_int size() const { return static_cast<cl_int>(count()); }
     };
 
     cl_int count() const { return static_cast<cl_int>(n_); }
 
     void residualOfRows(const Operator& A, const cl::Buffer& r, const cl::Buffer& z) {
-        runOnMatrix(program_, n_, "residual", "residualMatrixFree", A, z, r, t_, partial_);
+        runOnMatrix(program_, n_, "residual", "residualMatrixFree", A, z, r, rowResidual_, partial_);
     }
 
     void sweepRows(const Operator& A, const cl::Buffer& r, cl::Buffer& z) {
         residualOfRows(A, r, z);
-        program_.run("multigridJacobiAdd", n_, count(), static_cast<Acc>(settings_.omega), inverseDiagonal_, t_, z);
+        program_.run("multigridJacobiAdd", n_, count(), cl_int(0), static_cast<Acc>(settings_.omega), inverseDiagonal_,
+                     rowResidual_, z);
     }
 
     void residualOfCells(const Level& L) {
-        program_.run("multigridCellResidual", L.count(), static_cast<cl_int>(L.count()), L.cells[0], L.cells[1],
-                     L.cells[2], L.stencil, L.e, L.r, L.t);
+        program_.run("multigridCellResidual", L.count(), L.size(), L.cells[0], L.cells[1], L.cells[2], L.offset,
+                     stencils_, e_, r_, t_);
     }
 
-    void sweepCells(Level& L) {
+    void sweepCells(const Level& L) {
         residualOfCells(L);
-        program_.run("multigridJacobiAdd", L.count(), static_cast<cl_int>(L.count()),
-                     static_cast<Acc>(settings_.omega), L.inverseDiagonal, L.t, L.e);
+        program_.run("multigridJacobiAdd", L.count(), L.size(), L.offset, static_cast<Acc>(settings_.omega),
+                     inverseDiagonals_, t_, e_);
     }
 
-    // levels_[l].e from levels_[l].r.
+    // Level l's e from its r, a launch per operation (GPUs); multigridCellCycle is the same in one.
     void cycle(std::size_t l) {
-        Level& L = levels_[l];
-        const cl_int cells = static_cast<cl_int>(L.count());
-        program_.run("multigridJacobiStart", L.count(), cells, static_cast<Acc>(settings_.omega), L.inverseDiagonal,
-                     L.r, L.e);
+        const Level& L = levels_[l];
+        program_.run("multigridJacobiStart", L.count(), L.size(), L.offset, static_cast<Acc>(settings_.omega),
+                     inverseDiagonals_, r_, e_);
         if (l + 1 == levels_.size()) {
             for (int s = 1; s < 2 * settings_.sweeps; ++s) sweepCells(L);
             return;
         }
         for (int s = 1; s < settings_.sweeps; ++s) sweepCells(L);
         residualOfCells(L);
-        Level& C = levels_[l + 1];
-        program_.run("multigridRestrictCells", C.count(), static_cast<cl_int>(C.count()), L.cells[0], L.cells[1],
-                     L.cells[2], C.cells[1], C.cells[2], L.t, C.r);
+        const Level& C = levels_[l + 1];
+        program_.run("multigridRestrictCells", C.count(), C.size(), L.cells[0], L.cells[1], L.cells[2], L.offset,
+                     C.cells[1], C.cells[2], C.offset, t_, r_);
         cycle(l + 1);
-        program_.run("multigridProlongCells", L.count(), cells, L.cells[1], L.cells[2], C.cells[1], C.cells[2],
-                     static_cast<Acc>(settings_.coarseCorrection), C.e, L.e);
+        program_.run("multigridProlongCells", L.count(), L.size(), L.cells[1], L.cells[2], L.offset, C.cells[1],
+                     C.cells[2], C.offset, static_cast<Acc>(settings_.coarseCorrection), e_);
         for (int s = 0; s < settings_.sweeps; ++s) sweepCells(L);
     }
 
@@ -145,7 +157,8 @@ class DeviceMultigrid {
     int stencil_;
     std::vector<Level> levels_;  // level 1 first
     DeviceScan scan_;
-    cl::Buffer rowStencil_, t_, partial_, key_, order_, identity_, perCell_, cellStart_, fill_;
+    cl::Buffer stencils_, inverseDiagonals_, r_, e_, t_, table_;  // the levels' cells, packed
+    cl::Buffer rowStencil_, rowResidual_, partial_, key_, order_, identity_, perCell_, cellStart_, fill_;
     cl::Buffer inverseDiagonal_, rowCell_;  // of the matrix set up
 };
 

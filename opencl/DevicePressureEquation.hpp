@@ -93,7 +93,7 @@ class DevicePressureEquation {
         program_.fill(flag_, cl_int(0), 1);
         program_.run("doubleUnreached", count_, n(), reached_, diagonalAt_, csr.value, flag_);
         if (m.extrapolatesSurface()) program_.run("takeDirichletValues", count_, n(), equationRow_, rhs, s.real[P]);
-        if (m.solver.preconditioner == "multigrid") aggregateRows(k, s, grid);
+        if (m.solver.preconditioner == "multigrid") aggregateRows(k, s);
     }
 
     // The matrix for the solver: the CSR just assembled, and for matrixFree what its rows are made from.
@@ -159,20 +159,21 @@ class DevicePressureEquation {
   private:
     static Real real(double v) { return static_cast<Real>(v); }
 
-    // The multigrid's level-1 cell of every row (formulas/Multigrid.h): cells of the largest radius from the
-    // domain's low corner, as the cpu's aggregateRows.
-    void aggregateRows(const StepConstants& k, const DeviceParticles<Real>& s, const GridArgs<Real>& grid) {
+    // The multigrid's level-1 cell of every row (formulas/Multigrid.h): cells of the largest radius over the
+    // particles' box, as the cpu's aggregateRows.
+    void aggregateRows(const StepConstants& k, const DeviceParticles<Real>& s) {
         const double size = k.model.largestRadius();
         for (int d = 0; d < 3; ++d)
             rowCells_[d] = d < k.dimensions
-                               ? static_cast<cl_int>(std::floor((k.domainMax[d] - k.domainMin[d]) / size)) + 1
+                               ? static_cast<cl_int>(std::floor((k.particlesMax[d] - k.particlesMin[d]) / size)) + 1
                                : 1;
         if (!rowCellMade_) {
             rowCell_ = program_.buffer<cl_int>(count_);
             rowCellMade_ = true;
         }
-        program_.run("multigridRowCells", count_, n(), s.real[X], s.real[Y], s.real[Z], equationRow_, grid.x,
-                     grid.y, grid.z, real(size), rowCells_[0], rowCells_[1], rowCells_[2], rowCell_);
+        program_.run("multigridRowCells", count_, n(), s.real[X], s.real[Y], s.real[Z], equationRow_,
+                     real(k.particlesMin[0]), real(k.particlesMin[1]), real(k.particlesMin[2]), real(size),
+                     rowCells_[0], rowCells_[1], rowCells_[2], rowCell_);
     }
     cl_int n() const { return static_cast<cl_int>(count_); }
 

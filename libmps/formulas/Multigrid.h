@@ -1,7 +1,8 @@
 /* The cell grids of the multigrid preconditioner (mps/Multigrid.hpp on the
  * cpu, opencl/DeviceMultigrid.hpp on the device). Level 1 aggregates the
  * rows of the pressure equation by the cell of the particle, cells as wide as
- * the largest neighbour radius from the low corner of the simulation domain;
+ * the largest neighbour radius over the box where the particles start
+ * (StepConstants' particlesMin, particlesMax; those outside join the edge cells);
  * each coarser level merges 2 x 2 (x 2) cells. A cell is at
  * (cx ny + cy) nz + cz, as the neighbour grid keys its cells (grid.cl). The
  * Laplacian radius is at most a cell wide, so a row couples only to rows of

@@ -25,12 +25,11 @@ int cellAt(int cx, int cy, int cz, const std::array<int, 3>& n) { return (cx * n
 
 CellAggregates aggregateRows(const std::vector<double>& x, const std::vector<double>& y,
                              const std::vector<double>& z, const std::vector<std::int32_t>& inEquation,
-                             const Vector3& domainMin, const Vector3& domainMax, double cellSize,
-                             int dimensions) {
+                             const Vector3& boxMin, const Vector3& boxMax, double cellSize, int dimensions) {
     CellAggregates a;
     a.dimensions = dimensions;
     for (int d = 0; d < dimensions; ++d)
-        a.cells[d] = static_cast<int>(std::floor((domainMax[d] - domainMin[d]) / cellSize)) + 1;
+        a.cells[d] = static_cast<int>(std::floor((boxMax[d] - boxMin[d]) / cellSize)) + 1;
     a.ofRow.resize(x.size());
     const std::vector<double>* position[3] = {&x, &y, &z};
     for (std::size_t i = 0; i < x.size(); ++i) {
@@ -40,7 +39,7 @@ CellAggregates aggregateRows(const std::vector<double>& x, const std::vector<dou
         }
         int c[3] = {0, 0, 0};
         for (int d = 0; d < dimensions; ++d)
-            c[d] = cellCoordinate((*position[d])[i], domainMin[d], cellSize, a.cells[d]);
+            c[d] = cellCoordinate((*position[d])[i], boxMin[d], cellSize, a.cells[d]);
         a.ofRow[i] = cellAt(c[0], c[1], c[2], a.cells);
     }
     return a;

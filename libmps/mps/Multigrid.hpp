@@ -31,11 +31,12 @@ struct CellAggregates {
     std::vector<int> ofRow;
 };
 
-// Cells `cellSize` wide from domainMin, the coordinates clamped into the grid as the neighbour grid does.
+// Cells `cellSize` wide from boxMin over the box (StepConstants' particlesMin, particlesMax: where the
+// particles start, not the whole domain, which is mostly empty). A particle outside it joins the nearest cell:
+// coordinates are clamped, which moves two particles' cells closer, never apart, so the stencils hold.
 CellAggregates aggregateRows(const std::vector<double>& x, const std::vector<double>& y,
                              const std::vector<double>& z, const std::vector<std::int32_t>& inEquation,
-                             const Vector3& domainMin, const Vector3& domainMax, double cellSize,
-                             int dimensions);
+                             const Vector3& boxMin, const Vector3& boxMax, double cellSize, int dimensions);
 
 class Multigrid {
   public:

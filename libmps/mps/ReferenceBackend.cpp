@@ -98,7 +98,7 @@ void ReferenceBackend::assemblePressureEquation() {
 PressureSolveReport ReferenceBackend::solvePressure() {
     const StepConstants& k = constants();
     if (k.model.solver.preconditioner == "multigrid") {
-        aggregates_ = aggregateRows(state_.x, state_.y, state_.z, system_.inEquation, k.domainMin, k.domainMax,
+        aggregates_ = aggregateRows(state_.x, state_.y, state_.z, system_.inEquation, k.particlesMin, k.particlesMax,
                                     k.model.largestRadius(), k.dimensions);
         PressureSolveReport report = solver_->solve(system_, state_.p, &aggregates_);
         report.matrixEntries = system_.value.size();

@@ -24,6 +24,8 @@ struct StepConstants {
     int dimensions = 3;
     Vector3 gravity{0, 0, -9.81};
     Vector3 domainMin{}, domainMax{};
+    // Where the particles start, swept by their walls' motions (particleBox): the multigrid's cells cover it.
+    Vector3 particlesMin{}, particlesMax{};
     MpsModel model;
     std::vector<WallSolid> solids;  // empty: the fluid is not kept out of the walls
 };

@@ -144,12 +144,7 @@ Particles generateParticles(const Case& c) {
     return out;
 }
 
-void simulationDomain(const Case& c, const Particles& particles, Vector3& min, Vector3& max) {
-    if (c.particles.hasDomain) {
-        min = c.particles.domainMin;
-        max = c.particles.domainMax;
-        return;
-    }
+void particleBox(const Case& c, const Particles& particles, Vector3& min, Vector3& max) {
     min = {1e300, 1e300, 1e300};
     max = {-1e300, -1e300, -1e300};
     const double* coords[3] = {particles.x.data(), particles.y.data(), particles.z.data()};
@@ -162,6 +157,16 @@ void simulationDomain(const Case& c, const Particles& particles, Vector3& min, V
             max[k] = std::max(max[k], coords[k][i] + reach[k]);
         }
     }
+    if (c.particles.dimensions == 2) min[2] = max[2] = 0;
+}
+
+void simulationDomain(const Case& c, const Particles& particles, Vector3& min, Vector3& max) {
+    if (c.particles.hasDomain) {
+        min = c.particles.domainMin;
+        max = c.particles.domainMax;
+        return;
+    }
+    particleBox(c, particles, min, max);
     double largest = 0;
     for (int k = 0; k < c.particles.dimensions; ++k) largest = std::max(largest, max[k] - min[k]);
     for (int k = 0; k < 3; ++k) {

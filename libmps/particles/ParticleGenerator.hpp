@@ -16,8 +16,11 @@ Particles generateParticles(const Case& c);
 int wallSolidKind(const RegionSettings& r);
 double wallSolidThickness(const Case& c, const RegionSettings& r);
 
-// The box a particle must stay in: particleDict's `domain`, or the particles'
-// bounding box (swept by the wall motions) grown by its largest side.
+// The particles' bounding box, swept by the wall motions.
+void particleBox(const Case& c, const Particles& particles, Vector3& min, Vector3& max);
+
+// The box a particle must stay in: particleDict's `domain`, or particleBox
+// grown by its largest side.
 void simulationDomain(const Case& c, const Particles& particles, Vector3& min, Vector3& max);
 
 }  // namespace mps

@@ -387,6 +387,7 @@ StepConstants makeStepConstants(const Case& c, const Particles& generated) {
     constants.gravity = c.physics.g;
     constants.model = makeMpsModel(c);
     simulationDomain(c, generated, constants.domainMin, constants.domainMax);
+    particleBox(c, generated, constants.particlesMin, constants.particlesMax);
     if (c.schemes.keepFluidOutOfWalls)
         for (const RegionSettings& r : c.particles.regions)
             if (!r.fluid) constants.solids.push_back(wallSolid(c, r));

@@ -6,11 +6,16 @@
  * row's entries summed by the cell of their column) ->
  * multigridFirstStencils (level 1's Galerkin operator) -> multigridCoarsen
  * per coarser level. Per V-cycle: multigridJacobiStart / multigridJacobiAdd
- * (the sweeps; the rows' residual is linalg.cl's or matrixFree.cl's),
- * multigridRestrictRows / multigridRestrictCells down, multigridCellResidual on
- * the cells, multigridProlongRows / multigridProlongCells up. Every sum is
- * taken in a fixed order, so the cycle is the same from run to run. Vectors
- * and stencils are in mps_acc. */
+ * (the sweeps; the rows' residual is linalg.cl's or matrixFree.cl's) and
+ * multigridRestrictRows down, the cycle of the cells, multigridProlongRows up.
+ * The cells' cycle is a launch per operation and level on GPUs
+ * (multigridCellResidual, multigridRestrictCells, multigridProlongCells and
+ * the Jacobi kernels), and one launch by one work-item on CPU devices
+ * (multigridCellCycle), where a launch costs more than a level's work. Every
+ * sum is taken in a fixed order, so the cycle is the same from run to run.
+ * Vectors and stencils are in mps_acc. The levels' cells are packed in one
+ * buffer per quantity, level l from offset[l] (stencils from STENCIL_
+ * offset[l]). */
 
 #define STENCIL_ (DIM == 3 ? 27 : 9)
 
@@ -95,13 +100,31 @@ __kernel void multigridFirstStencils(const int cells, const int count, __global 
     mgWriteStencil(c, sums, stencil, inverseDiagonal);
 }
 
-/* A coarser level's operator: the entries of the cell's 2^DIM children, each moved to the offset between the
- * halved cells of its two ends. */
-__kernel void multigridCoarsen(const int cells, const int fx, const int fy, const int fz, const int cy,
-                               const int cz, __global const mps_acc* fine, __global mps_acc* stencil,
-                               __global mps_acc* inverseDiagonal) {
-    const int c = get_global_id(0);
-    if (c >= cells) return;
+/* Sum over the stencil of cell (cx, cy, cz) of a level nx x ny x nz: for (k, j) the entry and the neighbour's
+ * index, skipping those outside the level; k runs as mps_stencil_entry numbers the offsets. */
+#if DIM == 3
+#define FOR_EACH_STENCIL_ENTRY_(cx, cy, cz, nx, ny, nz, k, j)                                    \
+    for (int ox_ = -1, k = 0; ox_ <= 1; ++ox_)                                                  \
+        for (int oy_ = -1; oy_ <= 1; ++oy_)                                                      \
+            for (int oz_ = -1; oz_ <= 1; ++oz_, ++k) {                                            \
+                const int jx_ = cx + ox_, jy_ = cy + oy_, jz_ = cz + oz_;                          \
+                if (jx_ < 0 || jy_ < 0 || jz_ < 0 || jx_ >= nx || jy_ >= ny || jz_ >= nz) continue; \
+                const int j = mgCellAt(jx_, jy_, jz_, ny, nz);
+#else
+#define FOR_EACH_STENCIL_ENTRY_(cx, cy, cz, nx, ny, nz, k, j)             \
+    for (int ox_ = -1, k = 0; ox_ <= 1; ++ox_)                           \
+        for (int oy_ = -1; oy_ <= 1; ++oy_, ++k) {                        \
+            const int jx_ = cx + ox_, jy_ = cy + oy_;                      \
+            if (jx_ < 0 || jy_ < 0 || jx_ >= nx || jy_ >= ny) continue;    \
+            const int j = mgCellAt(jx_, jy_, 0, ny, nz);
+#endif
+#define END_EACH_STENCIL_ENTRY_ }
+
+/* A coarser level's operator at cell c: the entries of its 2^DIM children, each moved to the offset between
+ * the halved cells of its two ends. */
+MPS_INLINE void mgCoarsenCell(const int c, const int fx, const int fy, const int fz, const int cy, const int cz,
+                              __global const mps_acc* fine, __global mps_acc* stencil,
+                              __global mps_acc* inverseDiagonal) {
     int x, y, z;
     mgCoordinates(c, cy, cz, &x, &y, &z);
     mps_acc sums[STENCIL_];
@@ -122,37 +145,70 @@ __kernel void multigridCoarsen(const int cells, const int fx, const int fy, cons
     mgWriteStencil(c, sums, stencil, inverseDiagonal);
 }
 
-/* z = omega D^-1 r: a Jacobi sweep from zero. */
-__kernel void multigridJacobiStart(const int n, const mps_acc omega, __global const mps_acc* inverseDiagonal,
-                                   __global const mps_acc* r, __global mps_acc* z) {
-    const int i = get_global_id(0);
-    if (i < n) z[i] = omega * inverseDiagonal[i] * r[i];
+__kernel void multigridCoarsen(const int cells, const int fx, const int fy, const int fz, const int fineOffset,
+                               const int cy, const int cz, const int offset, __global mps_acc* stencils,
+                               __global mps_acc* inverseDiagonal) {
+    const int c = get_global_id(0);
+    if (c < cells)
+        mgCoarsenCell(c, fx, fy, fz, cy, cz, stencils + STENCIL_ * fineOffset, stencils + STENCIL_ * offset,
+                      inverseDiagonal + offset);
+}
+
+/* z = omega D^-1 r: a Jacobi sweep from zero (from `offset` of each vector). */
+__kernel void multigridJacobiStart(const int n, const int offset, const mps_acc omega,
+                                   __global const mps_acc* inverseDiagonal, __global const mps_acc* r,
+                                   __global mps_acc* z) {
+    const int i = get_global_id(0) + offset;
+    if (i < n + offset) z[i] = omega * inverseDiagonal[i] * r[i];
 }
 
 /* z += omega D^-1 t, t the residual r - A z: a Jacobi sweep. */
-__kernel void multigridJacobiAdd(const int n, const mps_acc omega, __global const mps_acc* inverseDiagonal,
-                                 __global const mps_acc* t, __global mps_acc* z) {
-    const int i = get_global_id(0);
-    if (i < n) z[i] += omega * inverseDiagonal[i] * t[i];
+__kernel void multigridJacobiAdd(const int n, const int offset, const mps_acc omega,
+                                 __global const mps_acc* inverseDiagonal, __global const mps_acc* t,
+                                 __global mps_acc* z) {
+    const int i = get_global_id(0) + offset;
+    if (i < n + offset) z[i] += omega * inverseDiagonal[i] * t[i];
 }
 
-/* t = b - A x on a level's cells. */
-__kernel void multigridCellResidual(const int cells, const int nx, const int ny, const int nz,
-                                    __global const mps_acc* stencil, __global const mps_acc* x,
-                                    __global const mps_acc* b, __global mps_acc* t) {
-    const int c = get_global_id(0);
-    if (c >= cells) return;
+/* b - A x at cell c of a level (the level's own arrays). */
+MPS_INLINE mps_acc mgCellResidual(const int c, const int nx, const int ny, const int nz,
+                                  __global const mps_acc* stencil, __global const mps_acc* x,
+                                  __global const mps_acc* b) {
     int cx, cy, cz;
     mgCoordinates(c, ny, nz, &cx, &cy, &cz);
+    __global const mps_acc* row = stencil + c * STENCIL_;
     mps_acc ax = 0;
-    for (int k = 0; k < STENCIL_; ++k) {
-        int ox, oy, oz;
-        mps_stencil_offset(k, DIM, &ox, &oy, &oz);
-        const int jx = cx + ox, jy = cy + oy, jz = cz + oz;
-        if (jx < 0 || jy < 0 || jz < 0 || jx >= nx || jy >= ny || jz >= nz) continue;
-        ax += stencil[c * STENCIL_ + k] * x[mgCellAt(jx, jy, jz, ny, nz)];
-    }
-    t[c] = b[c] - ax;
+    FOR_EACH_STENCIL_ENTRY_(cx, cy, cz, nx, ny, nz, k, j)
+        ax += row[k] * x[j];
+    END_EACH_STENCIL_ENTRY_
+    return b[c] - ax;
+}
+
+/* The residual of the level below at coarse cell c: its children's summed. */
+MPS_INLINE mps_acc mgChildrenSum(const int c, const int fx, const int fy, const int fz, const int cy,
+                                 const int cz, __global const mps_acc* t) {
+    int x, y, z;
+    mgCoordinates(c, cy, cz, &x, &y, &z);
+    mps_acc sum = 0;
+    for (int ix = 2 * x; ix < min(2 * x + 2, fx); ++ix)
+        for (int iy = 2 * y; iy < min(2 * y + 2, fy); ++iy)
+            for (int iz = 2 * z; iz < min(2 * z + 2, fz); ++iz) sum += t[mgCellAt(ix, iy, iz, fy, fz)];
+    return sum;
+}
+
+MPS_INLINE int mgParent(const int f, const int fy, const int fz, const int cy, const int cz) {
+    int x, y, z;
+    mgCoordinates(f, fy, fz, &x, &y, &z);
+    return mgCellAt(x >> 1, y >> 1, z >> 1, cy, cz);
+}
+
+/* t = r - A e on a level's cells. */
+__kernel void multigridCellResidual(const int cells, const int nx, const int ny, const int nz, const int offset,
+                                    __global const mps_acc* stencils, __global const mps_acc* e,
+                                    __global const mps_acc* r, __global mps_acc* t) {
+    const int c = get_global_id(0);
+    if (c < cells)
+        t[offset + c] = mgCellResidual(c, nx, ny, nz, stencils + STENCIL_ * offset, e + offset, r + offset);
 }
 
 /* The level-1 residual: each cell's rows' residuals summed (P^T t). */
@@ -172,26 +228,50 @@ __kernel void multigridProlongRows(const int count, __global const int* rowCell,
     if (i < count && rowCell[i] >= 0) z[i] += scale * e[rowCell[i]];
 }
 
-/* A coarser level's residual: the residuals of the cell's children summed. */
-__kernel void multigridRestrictCells(const int cells, const int fx, const int fy, const int fz, const int cy,
-                                     const int cz, __global const mps_acc* t, __global mps_acc* r) {
+/* A coarser level's residual (at `offset`): the residuals t of the level below (at fineOffset) summed by cell. */
+__kernel void multigridRestrictCells(const int cells, const int fx, const int fy, const int fz,
+                                     const int fineOffset, const int cy, const int cz, const int offset,
+                                     __global const mps_acc* t, __global mps_acc* r) {
     const int c = get_global_id(0);
-    if (c >= cells) return;
-    int x, y, z;
-    mgCoordinates(c, cy, cz, &x, &y, &z);
-    mps_acc sum = 0;
-    for (int ix = 2 * x; ix < min(2 * x + 2, fx); ++ix)
-        for (int iy = 2 * y; iy < min(2 * y + 2, fy); ++iy)
-            for (int iz = 2 * z; iz < min(2 * z + 2, fz); ++iz) sum += t[mgCellAt(ix, iy, iz, fy, fz)];
-    r[c] = sum;
+    if (c < cells) r[offset + c] = mgChildrenSum(c, fx, fy, fz, cy, cz, t + fineOffset);
 }
 
-/* e += scale e_coarse of the cell's parent. */
-__kernel void multigridProlongCells(const int cells, const int fy, const int fz, const int cy, const int cz,
-                                    const mps_acc scale, __global const mps_acc* coarse, __global mps_acc* e) {
+/* e += scale e_coarse of the cell's parent (the level below at fineOffset, its parents' at offset). */
+__kernel void multigridProlongCells(const int cells, const int fy, const int fz, const int fineOffset,
+                                    const int cy, const int cz, const int offset, const mps_acc scale,
+                                    __global mps_acc* e) {
     const int f = get_global_id(0);
-    if (f >= cells) return;
-    int x, y, z;
-    mgCoordinates(f, fy, fz, &x, &y, &z);
-    e[f] += scale * coarse[mgCellAt(x >> 1, y >> 1, z >> 1, cy, cz)];
+    if (f < cells) e[fineOffset + f] += scale * e[offset + mgParent(f, fy, fz, cy, cz)];
+}
+
+/* The whole cycle of the cells in one work-item (CPU devices): level 1's e from its r, the levels described
+ * by `level` (nx, ny, nz, offset each), with the operations of the kernels above in the same order. */
+__kernel void multigridCellCycle(const int levels, __global const int* level, const mps_acc omega,
+                                 const mps_acc scale, const int sweeps, __global const mps_acc* stencils,
+                                 __global const mps_acc* inverseDiagonal, __global mps_acc* r,
+                                 __global mps_acc* e, __global mps_acc* t) {
+    if (get_global_id(0) != 0) return;
+    for (int l = 0;; ++l) {
+        const int nx = level[4 * l], ny = level[4 * l + 1], nz = level[4 * l + 2], o = level[4 * l + 3];
+        const int cells = nx * ny * nz, last = l == levels - 1;
+        for (int c = o; c < o + cells; ++c) e[c] = omega * inverseDiagonal[c] * r[c];
+        for (int s = 1; s < (last ? 2 * sweeps : sweeps); ++s) {
+            for (int c = 0; c < cells; ++c) t[o + c] = mgCellResidual(c, nx, ny, nz, stencils + STENCIL_ * o, e + o, r + o);
+            for (int c = o; c < o + cells; ++c) e[c] += omega * inverseDiagonal[c] * t[c];
+        }
+        if (last) break;
+        for (int c = 0; c < cells; ++c) t[o + c] = mgCellResidual(c, nx, ny, nz, stencils + STENCIL_ * o, e + o, r + o);
+        const int cx = level[4 * l + 4], cy = level[4 * l + 5], cz = level[4 * l + 6], co = level[4 * l + 7];
+        for (int c = 0; c < cx * cy * cz; ++c) r[co + c] = mgChildrenSum(c, nx, ny, nz, cy, cz, t + o);
+    }
+    for (int l = levels - 2; l >= 0; --l) {
+        const int nx = level[4 * l], ny = level[4 * l + 1], nz = level[4 * l + 2], o = level[4 * l + 3];
+        const int cy = level[4 * l + 5], cz = level[4 * l + 6], co = level[4 * l + 7];
+        const int cells = nx * ny * nz;
+        for (int f = 0; f < cells; ++f) e[o + f] += scale * e[co + mgParent(f, ny, nz, cy, cz)];
+        for (int s = 0; s < sweeps; ++s) {
+            for (int c = 0; c < cells; ++c) t[o + c] = mgCellResidual(c, nx, ny, nz, stencils + STENCIL_ * o, e + o, r + o);
+            for (int c = o; c < o + cells; ++c) e[c] += omega * inverseDiagonal[c] * t[c];
+        }
+    }
 }

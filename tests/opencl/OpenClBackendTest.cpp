@@ -153,8 +153,8 @@ TEST(OpenClBackend, SolversAgreeWithTheDirectSolve) {
     // The multigrid's aggregates from the particles (where they are after the step: any cells will do).
     Particles after = s.particles;
     reference.getState(after);
-    const CellAggregates aggregates = aggregateRows(after.x, after.y, after.z, sys.inEquation, s.k.domainMin,
-                                                    s.k.domainMax, s.k.model.largestRadius(), s.k.dimensions);
+    const CellAggregates aggregates = aggregateRows(after.x, after.y, after.z, sys.inEquation, s.k.particlesMin,
+                                                    s.k.particlesMax, s.k.model.largestRadius(), s.k.dimensions);
     // Lanes per matrix row: the device's choice, and the GPU layouts (1 row in 8 or 32 work-items).
     for (std::size_t lanes : {0, 8, 32})
         for (const char* precision : {"double", "single"})
