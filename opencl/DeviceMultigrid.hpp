@@ -7,6 +7,8 @@
 // need not be the neighbour grid's cells and a system given without
 // particles (the solver's test entry) takes the same path.
 
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "DevicePressureOperator.hpp"
@@ -24,6 +26,10 @@ class DeviceMultigrid {
     DeviceMultigrid(DeviceProgram& program, const MultigridSettings& settings, std::size_t n,
                     const std::array<cl_int, 3>& cells, int dimensions)
         : program_(program), settings_(settings), n_(n), stencil_(dimensions == 3 ? 27 : 9) {
+        for (cl_int c : cells)
+            if (c > 1023)  // multigrid.cl packs a row's cell in 10 bits an axis
+                throw std::runtime_error("preconditioner multigrid: the particles' box spans " + std::to_string(c) +
+                                         " cells of the largest radius along an axis, more than its 1023");
         levels_.emplace_back();
         levels_.back().cells = cells;
         while (static_cast<int>(levels_.size()) + 1 < settings.maxLevels && levels_.back().count() > 1) {
@@ -44,11 +50,12 @@ class DeviceMultigrid {
         table_ = program.buffer<cl_int>(table.size());
         program.write(table_, table);
         const std::size_t cells1 = levels_.front().count();
-        rowStencil_ = program.buffer<Acc>(n * stencil_);
+        if (!program.partialPerItem) rowStencil_ = program.buffer<Acc>(n * stencil_);
         rowResidual_ = program.buffer<Acc>(n);
         partial_ = program.buffer<Acc>(2 * (program.partialPerItem ? program.groupsFor(n) * program.workGroup
                                                                     : program.groupsFor(n)));
         key_ = program.buffer<cl_int>(n);
+        packed_ = program.buffer<cl_int>(n);
         order_ = program.buffer<cl_int>(n);
         identity_ = program.buffer<cl_int>(n);
         program.run("multigridIdentity", n, count(), identity_);
@@ -71,10 +78,16 @@ class DeviceMultigrid {
         scan_.exclusive(program_, perCell_, cellStart_, first.count() + 2);
         program_.run("scatterToCells", n_, count(), key_, cellStart_, fill_, order_);
         program_.run("sortWithinCells", first.count(), cells1, cellStart_, identity_, order_);
-        program_.run("multigridRowStencils", n_, count(), A.csr.rowStart, A.csr.column, A.csr.value, rowCell_,
-                     first.cells[1], first.cells[2], rowStencil_);
-        program_.run("multigridFirstStencils", first.count(), cells1, count(), cellStart_, order_, rowStencil_,
-                     stencils_, inverseDiagonals_);
+        program_.run("multigridPackCells", n_, count(), rowCell_, first.cells[1], first.cells[2], packed_);
+        if (program_.partialPerItem)
+            program_.run("multigridCellStencils", first.count(), cells1, cellStart_, order_, A.csr.rowStart,
+                         A.csr.column, A.csr.value, packed_, stencils_, inverseDiagonals_);
+        else {
+            program_.run("multigridRowStencils", n_, count(), A.csr.rowStart, A.csr.column, A.csr.value, packed_,
+                         rowStencil_);
+            program_.run("multigridFirstStencils", first.count(), cells1, count(), cellStart_, order_, rowStencil_,
+                         stencils_, inverseDiagonals_);
+        }
         for (std::size_t l = 1; l < levels_.size(); ++l) {
             const Level &fine = levels_[l - 1], &coarse = levels_[l];
             program_.run("multigridCoarsen", coarse.count(), coarse.size(), fine.cells[0], fine.cells[1],
@@ -158,7 +171,7 @@ class DeviceMultigrid {
     std::vector<Level> levels_;  // level 1 first
     DeviceScan scan_;
     cl::Buffer stencils_, inverseDiagonals_, r_, e_, t_, table_;  // the levels' cells, packed
-    cl::Buffer rowStencil_, rowResidual_, partial_, key_, order_, identity_, perCell_, cellStart_, fill_;
+    cl::Buffer rowStencil_, rowResidual_, partial_, key_, order_, identity_, perCell_, cellStart_, fill_, packed_;
     cl::Buffer inverseDiagonal_, rowCell_;  // of the matrix set up
 };
 

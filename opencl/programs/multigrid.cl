@@ -2,10 +2,10 @@
  * mps/Multigrid.cpp kernel by kernel; the grids and stencils are those of
  * formulas/Multigrid.h. Per step: multigridRowCells (the level-1 cell of each
  * row, from its position) -> multigridCountRows, scan, scatterToCells,
- * sortWithinCells (each cell's rows, by row) -> multigridRowStencils (each
- * row's entries summed by the cell of their column) ->
- * multigridFirstStencils (level 1's Galerkin operator) -> multigridCoarsen
- * per coarser level. Per V-cycle: multigridJacobiStart / multigridJacobiAdd
+ * sortWithinCells (each cell's rows, by row) -> level 1's Galerkin operator
+ * (GPUs: multigridRowStencils, each row's entries summed by the cell of
+ * their column, then multigridFirstStencils by cell; CPU devices:
+ * multigridCellStencils) -> multigridCoarsen per coarser level. Per V-cycle: multigridJacobiStart / multigridJacobiAdd
  * (the sweeps; the rows' residual is linalg.cl's or matrixFree.cl's) and
  * multigridRestrictRows down, the cycle of the cells, multigridProlongRows up.
  * The cells' cycle is a launch per operation and level on GPUs
@@ -54,29 +54,42 @@ MPS_INLINE void mgCoordinates(const int c, const int ny, const int nz, int* cx, 
     *cz = c % nz;
 }
 
-/* rowStencil[k count + i]: the entries of row i whose column lies in the level-1 cell at offset k from row i's
- * (all 0 for a row off the equation). The Laplacian radius is at most a cell, so offsets lie in {-1, 0, 1}^DIM;
- * clamped as on the cpu, for particles outside the domain that share its edge cells. */
+/* A row's level-1 cell coordinates packed in one int, 10 bits each (DeviceMultigrid.hpp checks that the cells
+ * fit), so that the loops over a row's entries take offsets by shifts instead of divisions; -1 off the
+ * equation. */
+__kernel void multigridPackCells(const int count, __global const int* rowCell, const int ny, const int nz,
+                                 __global int* packed) {
+    const int i = get_global_id(0);
+    if (i >= count) return;
+    int cx = 0, cy = 0, cz = 0;
+    if (rowCell[i] >= 0) mgCoordinates(rowCell[i], ny, nz, &cx, &cy, &cz);
+    packed[i] = rowCell[i] >= 0 ? (cx << 20) | (cy << 10) | cz : -1;
+}
+
+/* Adds the entries of row i (its packed cell a) to sums, each at the offset of its column's cell from a. The
+ * Laplacian radius is at most a cell, so offsets lie in {-1, 0, 1}^DIM (clamping particles outside the box into
+ * its edge cells keeps them there). */
+MPS_INLINE void mgAddRow(const int i, const int a, __global const int* rowStart, __global const int* column,
+                         __global const REAL* value, __global const int* packed, mps_acc* sums) {
+    for (int e = rowStart[i]; e < rowStart[i + 1]; ++e) {
+        const int b = packed[column[e]];
+        if (b < 0) continue;
+        const int dx = (b >> 20) - (a >> 20), dy = ((b >> 10) & 1023) - ((a >> 10) & 1023),
+                  dz = (b & 1023) - (a & 1023);
+        sums[mps_stencil_entry(dx, dy, dz, DIM)] += value[e];
+    }
+}
+
+/* GPUs, step 1 of 2: rowStencil[k count + i], the entries of row i summed by the offset k of their column's
+ * cell (all 0 for a row off the equation); multigridFirstStencils adds them up by cell. */
 __kernel void multigridRowStencils(const int count, __global const int* rowStart, __global const int* column,
-                                   __global const REAL* value, __global const int* rowCell, const int ny,
-                                   const int nz, __global mps_acc* rowStencil) {
+                                   __global const REAL* value, __global const int* packed,
+                                   __global mps_acc* rowStencil) {
     const int i = get_global_id(0);
     if (i >= count) return;
     mps_acc sums[STENCIL_];
     for (int k = 0; k < STENCIL_; ++k) sums[k] = 0;
-    const int a = rowCell[i];
-    if (a >= 0) {
-        int ax, ay, az;
-        mgCoordinates(a, ny, nz, &ax, &ay, &az);
-        for (int e = rowStart[i]; e < rowStart[i + 1]; ++e) {
-            const int b = rowCell[column[e]];
-            if (b < 0) continue;
-            int bx, by, bz;
-            mgCoordinates(b, ny, nz, &bx, &by, &bz);
-            sums[mps_stencil_entry(clamp(bx - ax, -1, 1), clamp(by - ay, -1, 1), clamp(bz - az, -1, 1), DIM)] +=
-                value[e];
-        }
-    }
+    if (packed[i] >= 0) mgAddRow(i, packed[i], rowStart, column, value, packed, sums);
     for (int k = 0; k < STENCIL_; ++k) rowStencil[k * count + i] = sums[k];
 }
 
@@ -87,7 +100,8 @@ MPS_INLINE void mgWriteStencil(const int c, const mps_acc* sums, __global mps_ac
     inverseDiagonal[c] = d > 0 ? 1 / d : 0; /* 0: a cell without rows of the equation */
 }
 
-/* Level 1's operator: each cell's rows' stencils summed, its rows at [cellStart[c], cellStart[c + 1]) of order. */
+/* GPUs, step 2 of 2, level 1's operator: each cell's rows' stencils summed, its rows at
+ * [cellStart[c], cellStart[c + 1]) of order. */
 __kernel void multigridFirstStencils(const int cells, const int count, __global const int* cellStart,
                                      __global const int* order, __global const mps_acc* rowStencil,
                                      __global mps_acc* stencil, __global mps_acc* inverseDiagonal) {
@@ -97,6 +111,23 @@ __kernel void multigridFirstStencils(const int cells, const int count, __global 
     for (int k = 0; k < STENCIL_; ++k) sums[k] = 0;
     for (int m = cellStart[c]; m < cellStart[c + 1]; ++m)
         for (int k = 0; k < STENCIL_; ++k) sums[k] += rowStencil[k * count + order[m]];
+    mgWriteStencil(c, sums, stencil, inverseDiagonal);
+}
+
+/* CPU devices, level 1's operator in one pass: a work-item per cell walks its rows' entries (a cell is work
+ * enough for a CPU core, and nothing is written per row). */
+__kernel void multigridCellStencils(const int cells, __global const int* cellStart, __global const int* order,
+                                    __global const int* rowStart, __global const int* column,
+                                    __global const REAL* value, __global const int* packed,
+                                    __global mps_acc* stencil, __global mps_acc* inverseDiagonal) {
+    const int c = get_global_id(0);
+    if (c >= cells) return;
+    mps_acc sums[STENCIL_];
+    for (int k = 0; k < STENCIL_; ++k) sums[k] = 0;
+    for (int m = cellStart[c]; m < cellStart[c + 1]; ++m) {
+        const int i = order[m];
+        mgAddRow(i, packed[i], rowStart, column, value, packed, sums);
+    }
     mgWriteStencil(c, sums, stencil, inverseDiagonal);
 }
 
