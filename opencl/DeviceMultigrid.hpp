@@ -25,7 +25,11 @@ class DeviceMultigrid {
 
     DeviceMultigrid(DeviceProgram& program, const MultigridSettings& settings, std::size_t n,
                     const std::array<cl_int, 3>& cells, int dimensions)
-        : program_(program), settings_(settings), n_(n), stencil_(dimensions == 3 ? 27 : 9) {
+        : oneLaunchCells(16 * program.workGroup),
+          program_(program),
+          settings_(settings),
+          n_(n),
+          stencil_(dimensions == 3 ? 27 : 9) {
         for (cl_int c : cells)
             if (c > 1023)  // multigrid.cl packs a row's cell in 10 bits an axis
                 throw std::runtime_error("preconditioner multigrid: the particles' box spans " + std::to_string(c) +
@@ -66,6 +70,10 @@ class DeviceMultigrid {
 
     int levels() const { return static_cast<int>(levels_.size()) + 1; }
 
+    // GPUs: the levels of at most this many cells take one launch for all of their cycle (a test sets 0, to run
+    // the launches per level on a small system).
+    std::size_t oneLaunchCells;
+
     // The hierarchy of the matrix A; `inverseDiagonal` is A's, as Jacobi has it.
     void setup(const Operator& A, const cl::Buffer& inverseDiagonal) {
         inverseDiagonal_ = inverseDiagonal;
@@ -104,11 +112,7 @@ class DeviceMultigrid {
         for (int s = 1; s < settings_.sweeps; ++s) sweepRows(A, r, z);
         residualOfRows(A, r, z);
         program_.run("multigridRestrictRows", first.count(), first.size(), cellStart_, order_, rowResidual_, r_);
-        if (program_.partialPerItem)  // a CPU device: the cells' cycle in one launch
-            program_.run("multigridCellCycle", 1, static_cast<cl_int>(levels_.size()), table_, omega, scale,
-                         static_cast<cl_int>(settings_.sweeps), stencils_, inverseDiagonals_, r_, e_, t_);
-        else
-            cycle(0);
+        cycle(0);
         program_.run("multigridProlongRows", n_, count(), rowCell_, scale, e_, z);
         for (int s = 0; s < settings_.sweeps; ++s) sweepRows(A, r, z);
     }
@@ -144,9 +148,17 @@ class DeviceMultigrid {
                      inverseDiagonals_, t_, e_);
     }
 
-    // Level l's e from its r, a launch per operation (GPUs); multigridCellCycle is the same in one.
+    // Level l's e from its r: a launch per operation while a level has more cells than a work-group can take
+    // in turns (16 each; on CPU devices, none), then the rest of the cycle in one (multigridCellCycle).
     void cycle(std::size_t l) {
         const Level& L = levels_[l];
+        if (program_.partialPerItem || L.count() <= oneLaunchCells) {
+            program_.run("multigridCellCycle", program_.workGroup, static_cast<cl_int>(l),
+                         static_cast<cl_int>(levels_.size()), table_, static_cast<Acc>(settings_.omega),
+                         static_cast<Acc>(settings_.coarseCorrection), static_cast<cl_int>(settings_.sweeps),
+                         stencils_, inverseDiagonals_, r_, e_, t_);
+            return;
+        }
         program_.run("multigridJacobiStart", L.count(), L.size(), L.offset, static_cast<Acc>(settings_.omega),
                      inverseDiagonals_, r_, e_);
         if (l + 1 == levels_.size()) {

@@ -51,6 +51,8 @@ class DevicePressureSolver {
         return report;
     }
 
+    std::optional<std::size_t> multigridOneLaunchCells;  // for a test: DeviceMultigrid::oneLaunchCells
+
   private:
     PressureSolveReport iterate(const Operator& A, const cl::Buffer& b, cl::Buffer& x) {
         PressureSolveReport report;
@@ -59,7 +61,10 @@ class DevicePressureSolver {
         program_.run("jacobiInverse", n_, n, A.csr.diagonalAt, A.csr.value,
                      static_cast<cl_int>(settings_.preconditioner != "none"), inverseDiagonal_);
         if (settings_.preconditioner == "multigrid") {
-            if (!multigrid_) multigrid_.emplace(program_, settings_.multigrid, n_, A.rowCells, A.dimensions);
+            if (!multigrid_) {
+                multigrid_.emplace(program_, settings_.multigrid, n_, A.rowCells, A.dimensions);
+                if (multigridOneLaunchCells) multigrid_->oneLaunchCells = *multigridOneLaunchCells;
+            }
             multigrid_->setup(A, inverseDiagonal_);
         }
         report.initialResidual = trueResidual(A, b, x);

@@ -76,6 +76,8 @@ PressureSolveReport solveOnDevice(const DeviceChoice& choice, const PressureSolv
     program.write(b, std::vector<Real>(sys.rhs.begin(), sys.rhs.end()));
     program.write(x, std::vector<Real>(p.begin(), p.end()));
     DevicePressureSolver<Real, Acc> solver(program, settings, n);
+    // The GPU layouts: with 8 lanes every level's launches, as on a large case; with 32 the small levels' one.
+    if (lanes == 8) solver.multigridOneLaunchCells = 0;
     DevicePressureOperator<Real> op;
     op.csr = A;
     if (aggregates) {

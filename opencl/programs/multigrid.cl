@@ -10,8 +10,10 @@
  * multigridRestrictRows down, the cycle of the cells, multigridProlongRows up.
  * The cells' cycle is a launch per operation and level on GPUs
  * (multigridCellResidual, multigridRestrictCells, multigridProlongCells and
- * the Jacobi kernels), and one launch by one work-item on CPU devices
- * (multigridCellCycle), where a launch costs more than a level's work. Every
+ * the Jacobi kernels) down to the first level small enough for one
+ * work-group, and one launch from there (multigridCellCycle); on CPU devices
+ * one launch by one work-item for all of it, since a launch there costs more
+ * than a level's work. Every
  * sum is taken in a fixed order, so the cycle is the same from run to run.
  * Vectors and stencils are in mps_acc. The levels' cells are packed in one
  * buffer per quantity, level l from offset[l] (stencils from STENCIL_
@@ -275,34 +277,56 @@ __kernel void multigridProlongCells(const int cells, const int fy, const int fz,
     if (f < cells) e[fineOffset + f] += scale * e[offset + mgParent(f, fy, fz, cy, cz)];
 }
 
-/* The whole cycle of the cells in one work-item (CPU devices): level 1's e from its r, the levels described
- * by `level` (nx, ny, nz, offset each), with the operations of the kernels above in the same order. */
-__kernel void multigridCellCycle(const int levels, __global const int* level, const mps_acc omega,
-                                 const mps_acc scale, const int sweeps, __global const mps_acc* stencils,
-                                 __global const mps_acc* inverseDiagonal, __global mps_acc* r,
-                                 __global mps_acc* e, __global mps_acc* t) {
-    if (get_global_id(0) != 0) return;
-    for (int l = 0;; ++l) {
-        const int nx = level[4 * l], ny = level[4 * l + 1], nz = level[4 * l + 2], o = level[4 * l + 3];
+/* The cycle of the cells from level `first` down (its e from its r) in one launch of one work-group, the levels
+ * described by `level` (nx, ny, nz, offset each), with the operations of the kernels above in the same order:
+ * on GPUs for the small levels, whose launches would cost more than their work; on CPU devices for all of them,
+ * by one work-item, since a CPU device runs a work-group as a loop and each barrier splits it. */
+#ifdef PARTIAL_PER_ITEM
+#define MG_ITEMS_ 1
+#define MG_BARRIER_()
+#else
+#define MG_ITEMS_ WORK_GROUP
+#define MG_BARRIER_() barrier(CLK_GLOBAL_MEM_FENCE)
+#endif
+#define MG_LEVEL_(l, nx, ny, nz, o) \
+    const int nx = level[4 * (l)], ny = level[4 * (l) + 1], nz = level[4 * (l) + 2], o = level[4 * (l) + 3]
+MPS_INLINE void mgSweepCells(const int nx, const int ny, const int nz, const int o, const mps_acc omega,
+                             __global const mps_acc* stencils, __global const mps_acc* inverseDiagonal,
+                             __global const mps_acc* r, __global mps_acc* e, __global mps_acc* t) {
+    const int cells = nx * ny * nz;
+    for (int c = get_local_id(0); c < cells; c += MG_ITEMS_)
+        t[o + c] = mgCellResidual(c, nx, ny, nz, stencils + STENCIL_ * o, e + o, r + o);
+    MG_BARRIER_();
+    for (int c = o + get_local_id(0); c < o + cells; c += MG_ITEMS_) e[c] += omega * inverseDiagonal[c] * t[c];
+    MG_BARRIER_();
+}
+
+__kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1))) void multigridCellCycle(
+    const int first, const int levels, __global const int* level, const mps_acc omega, const mps_acc scale,
+    const int sweeps, __global const mps_acc* stencils, __global const mps_acc* inverseDiagonal,
+    __global mps_acc* r, __global mps_acc* e, __global mps_acc* t) {
+    const int lid = get_local_id(0);
+    if (MG_ITEMS_ == 1 && lid != 0) return;
+    for (int l = first;; ++l) {
+        MG_LEVEL_(l, nx, ny, nz, o);
         const int cells = nx * ny * nz, last = l == levels - 1;
-        for (int c = o; c < o + cells; ++c) e[c] = omega * inverseDiagonal[c] * r[c];
-        for (int s = 1; s < (last ? 2 * sweeps : sweeps); ++s) {
-            for (int c = 0; c < cells; ++c) t[o + c] = mgCellResidual(c, nx, ny, nz, stencils + STENCIL_ * o, e + o, r + o);
-            for (int c = o; c < o + cells; ++c) e[c] += omega * inverseDiagonal[c] * t[c];
-        }
+        for (int c = o + lid; c < o + cells; c += MG_ITEMS_) e[c] = omega * inverseDiagonal[c] * r[c];
+        MG_BARRIER_();
+        for (int s = 1; s < (last ? 2 * sweeps : sweeps); ++s)
+            mgSweepCells(nx, ny, nz, o, omega, stencils, inverseDiagonal, r, e, t);
         if (last) break;
-        for (int c = 0; c < cells; ++c) t[o + c] = mgCellResidual(c, nx, ny, nz, stencils + STENCIL_ * o, e + o, r + o);
-        const int cx = level[4 * l + 4], cy = level[4 * l + 5], cz = level[4 * l + 6], co = level[4 * l + 7];
-        for (int c = 0; c < cx * cy * cz; ++c) r[co + c] = mgChildrenSum(c, nx, ny, nz, cy, cz, t + o);
+        for (int c = lid; c < cells; c += MG_ITEMS_)
+            t[o + c] = mgCellResidual(c, nx, ny, nz, stencils + STENCIL_ * o, e + o, r + o);
+        MG_BARRIER_();
+        MG_LEVEL_(l + 1, cx, cy, cz, co);
+        for (int c = lid; c < cx * cy * cz; c += MG_ITEMS_) r[co + c] = mgChildrenSum(c, nx, ny, nz, cy, cz, t + o);
+        MG_BARRIER_();
     }
-    for (int l = levels - 2; l >= 0; --l) {
-        const int nx = level[4 * l], ny = level[4 * l + 1], nz = level[4 * l + 2], o = level[4 * l + 3];
-        const int cy = level[4 * l + 5], cz = level[4 * l + 6], co = level[4 * l + 7];
-        const int cells = nx * ny * nz;
-        for (int f = 0; f < cells; ++f) e[o + f] += scale * e[co + mgParent(f, ny, nz, cy, cz)];
-        for (int s = 0; s < sweeps; ++s) {
-            for (int c = 0; c < cells; ++c) t[o + c] = mgCellResidual(c, nx, ny, nz, stencils + STENCIL_ * o, e + o, r + o);
-            for (int c = o; c < o + cells; ++c) e[c] += omega * inverseDiagonal[c] * t[c];
-        }
+    for (int l = levels - 2; l >= first; --l) {
+        MG_LEVEL_(l, nx, ny, nz, o);
+        MG_LEVEL_(l + 1, cx, cy, cz, co);
+        for (int f = lid; f < nx * ny * nz; f += MG_ITEMS_) e[o + f] += scale * e[co + mgParent(f, ny, nz, cy, cz)];
+        MG_BARRIER_();
+        for (int s = 0; s < sweeps; ++s) mgSweepCells(nx, ny, nz, o, omega, stencils, inverseDiagonal, r, e, t);
     }
 }

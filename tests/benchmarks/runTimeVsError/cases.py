@@ -62,6 +62,13 @@ def seed_schemes(**case):
             "surfacePressure": "zero", **case}
 
 
+# Issue 14's multigrid preconditioner beside Jacobi, at the tutorial's own settings and with both solvers
+# ("other solver": CG where the case's is BiCGSTAB and the other way round).
+def multigrid(label, tutorial):
+    return [(label, tutorial), (label + ", multigrid", {**tutorial, "preconditioner": "multigrid"}),
+            (label + ", multigrid, other solver", {**tutorial, "preconditioner": "multigrid", "solver": "other"})]
+
+
 # The tutorial's default since issue 10 with the corrected gradient and shifting.
 HYDROSTATIC_DEFAULT_CORRECTED = ("laplacian 2.1, tolerance 1e-4, corrected, shifting",
                                  {"laplacian": 2.1, "tolerance": 1e-4, "gradient": "corrected", "shifting": "fickian"})
@@ -106,6 +113,8 @@ CASES = {
                       ("spacing 0.01, tolerance 1e-4", {"spacing": 0.01, "tolerance": 1e-4})],
             # Issue 14's matrix-free products beside the CSR ones, on the OpenCL devices.
             "operator": [("old default", {}), ("matrix-free", {"operator": "matrixFree"})],
+            "multigrid": multigrid("radii 3.5, tolerance 1e-4, extrapolated surface",
+                                   radii(3.5, tolerance=1e-4, surfacePressure="extrapolated")),
         },
         "smokeEndTime": 0.12,
         # What the smoke run must give, so that a broken metric fails it.
@@ -132,6 +141,7 @@ CASES = {
                                 ("radii 3.5, tolerance 1e-3", radii(3.5, tolerance=1e-3)),
                                 ("radii 3.5, tolerance 1e-3, extrapolated surface",
                                  radii(3.5, tolerance=1e-3, surfacePressure="extrapolated"))],
+            "multigrid": multigrid("radii 3.5, HS, tolerance 1e-3", radii(3.5, tolerance=1e-3, source="higherOrder")),
         },
     },
     # SPHERIC Test 2 (Kleefsman et al. 2005): P1 on the box, H2 and H4, to 0.65 s (0.2 s past the impact).
