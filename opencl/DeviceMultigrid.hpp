@@ -54,7 +54,7 @@ class DeviceMultigrid {
         table_ = program.buffer<cl_int>(table.size());
         program.write(table_, table);
         const std::size_t cells1 = levels_.front().count();
-        if (!program.partialPerItem) rowStencil_ = program.buffer<Acc>(n * stencil_);
+        rowStencil_ = program.buffer<Acc>(n * stencil_);
         rowResidual_ = program.buffer<Acc>(n);
         partial_ = program.buffer<Acc>(2 * (program.partialPerItem ? program.groupsFor(n) * program.workGroup
                                                                     : program.groupsFor(n)));
@@ -87,15 +87,10 @@ class DeviceMultigrid {
         program_.run("scatterToCells", n_, count(), key_, cellStart_, fill_, order_);
         program_.run("sortWithinCells", first.count(), cells1, cellStart_, identity_, order_);
         program_.run("multigridPackCells", n_, count(), rowCell_, first.cells[1], first.cells[2], packed_);
-        if (program_.partialPerItem)
-            program_.run("multigridCellStencils", first.count(), cells1, cellStart_, order_, A.csr.rowStart,
-                         A.csr.column, A.csr.value, packed_, stencils_, inverseDiagonals_);
-        else {
-            program_.run("multigridRowStencils", n_, count(), A.csr.rowStart, A.csr.column, A.csr.value, packed_,
-                         rowStencil_);
-            program_.run("multigridFirstStencils", first.count(), cells1, count(), cellStart_, order_, rowStencil_,
-                         stencils_, inverseDiagonals_);
-        }
+        program_.run("multigridRowStencils", n_, count(), A.csr.rowStart, A.csr.column, A.csr.value, packed_,
+                     rowStencil_);
+        program_.run("multigridFirstStencils", first.count(), cells1, count(), cellStart_, order_, rowStencil_,
+                     stencils_, inverseDiagonals_);
         for (std::size_t l = 1; l < levels_.size(); ++l) {
             const Level &fine = levels_[l - 1], &coarse = levels_[l];
             program_.run("multigridCoarsen", coarse.count(), coarse.size(), fine.cells[0], fine.cells[1],
@@ -113,8 +108,11 @@ class DeviceMultigrid {
         residualOfRows(A, r, z);
         program_.run("multigridRestrictRows", first.count(), first.size(), cellStart_, order_, rowResidual_, r_);
         cycle(0);
-        program_.run("multigridProlongRows", n_, count(), rowCell_, scale, e_, z);
-        for (int s = 0; s < settings_.sweeps; ++s) sweepRows(A, r, z);
+        // The correction and the first sweep after it in one pass: the residual after the correction is
+        // t - scale A P e, and the row stencils are A P, 3^D entries a row instead of the matrix's tens to hundreds.
+        program_.run("multigridCorrectRows", n_, count(), packed_, first.cells[0], first.cells[1], first.cells[2],
+                     scale, e_, rowStencil_, omega, inverseDiagonal_, rowResidual_, z);
+        for (int s = 1; s < settings_.sweeps; ++s) sweepRows(A, r, z);
     }
 
   private:

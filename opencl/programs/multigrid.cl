@@ -2,12 +2,13 @@
  * mps/Multigrid.cpp kernel by kernel; the grids and stencils are those of
  * formulas/Multigrid.h. Per step: multigridRowCells (the level-1 cell of each
  * row, from its position) -> multigridCountRows, scan, scatterToCells,
- * sortWithinCells (each cell's rows, by row) -> level 1's Galerkin operator
- * (GPUs: multigridRowStencils, each row's entries summed by the cell of
- * their column, then multigridFirstStencils by cell; CPU devices:
- * multigridCellStencils) -> multigridCoarsen per coarser level. Per V-cycle: multigridJacobiStart / multigridJacobiAdd
+ * sortWithinCells (each cell's rows, by row) -> multigridRowStencils (each
+ * row's entries summed by the cell of their column: A P) ->
+ * multigridFirstStencils (level 1's Galerkin operator P^T A P) ->
+ * multigridCoarsen per coarser level. Per V-cycle: multigridJacobiStart / multigridJacobiAdd
  * (the sweeps; the rows' residual is linalg.cl's or matrixFree.cl's) and
- * multigridRestrictRows down, the cycle of the cells, multigridProlongRows up.
+ * multigridRestrictRows down, the cycle of the cells, multigridCorrectRows up
+ * (the correction and the first sweep after it, by A P instead of A).
  * The cells' cycle is a launch per operation and level on GPUs
  * (multigridCellResidual, multigridRestrictCells, multigridProlongCells and
  * the Jacobi kernels) down to the first level small enough for one
@@ -82,8 +83,8 @@ MPS_INLINE void mgAddRow(const int i, const int a, __global const int* rowStart,
     }
 }
 
-/* GPUs, step 1 of 2: rowStencil[k count + i], the entries of row i summed by the offset k of their column's
- * cell (all 0 for a row off the equation); multigridFirstStencils adds them up by cell. */
+/* rowStencil[k count + i], the entries of row i summed by the offset k of their column's cell: the row of A P
+ * (all 0 for a row off the equation); multigridFirstStencils adds them up by cell (P^T A P). */
 __kernel void multigridRowStencils(const int count, __global const int* rowStart, __global const int* column,
                                    __global const REAL* value, __global const int* packed,
                                    __global mps_acc* rowStencil) {
@@ -102,8 +103,7 @@ MPS_INLINE void mgWriteStencil(const int c, const mps_acc* sums, __global mps_ac
     inverseDiagonal[c] = d > 0 ? 1 / d : 0; /* 0: a cell without rows of the equation */
 }
 
-/* GPUs, step 2 of 2, level 1's operator: each cell's rows' stencils summed, its rows at
- * [cellStart[c], cellStart[c + 1]) of order. */
+/* Level 1's operator: each cell's rows' stencils summed, its rows at [cellStart[c], cellStart[c + 1]) of order. */
 __kernel void multigridFirstStencils(const int cells, const int count, __global const int* cellStart,
                                      __global const int* order, __global const mps_acc* rowStencil,
                                      __global mps_acc* stencil, __global mps_acc* inverseDiagonal) {
@@ -113,23 +113,6 @@ __kernel void multigridFirstStencils(const int cells, const int count, __global 
     for (int k = 0; k < STENCIL_; ++k) sums[k] = 0;
     for (int m = cellStart[c]; m < cellStart[c + 1]; ++m)
         for (int k = 0; k < STENCIL_; ++k) sums[k] += rowStencil[k * count + order[m]];
-    mgWriteStencil(c, sums, stencil, inverseDiagonal);
-}
-
-/* CPU devices, level 1's operator in one pass: a work-item per cell walks its rows' entries (a cell is work
- * enough for a CPU core, and nothing is written per row). */
-__kernel void multigridCellStencils(const int cells, __global const int* cellStart, __global const int* order,
-                                    __global const int* rowStart, __global const int* column,
-                                    __global const REAL* value, __global const int* packed,
-                                    __global mps_acc* stencil, __global mps_acc* inverseDiagonal) {
-    const int c = get_global_id(0);
-    if (c >= cells) return;
-    mps_acc sums[STENCIL_];
-    for (int k = 0; k < STENCIL_; ++k) sums[k] = 0;
-    for (int m = cellStart[c]; m < cellStart[c + 1]; ++m) {
-        const int i = order[m];
-        mgAddRow(i, packed[i], rowStart, column, value, packed, sums);
-    }
     mgWriteStencil(c, sums, stencil, inverseDiagonal);
 }
 
@@ -254,11 +237,28 @@ __kernel void multigridRestrictRows(const int cells, __global const int* cellSta
     r[c] = sum;
 }
 
-/* z += scale e of the row's cell (P e), on the rows of the equation. */
-__kernel void multigridProlongRows(const int count, __global const int* rowCell, const mps_acc scale,
-                                   __global const mps_acc* e, __global mps_acc* z) {
+/* z += scale P e, then the first Jacobi sweep after it, z += omega D^-1 (t - scale A P e), t being the
+ * residual before the correction: the row stencils are A P, so the sweep needs no product by A. Rows off the
+ * equation get no correction. */
+__kernel void multigridCorrectRows(const int count, __global const int* packed, const int nx, const int ny,
+                                   const int nz, const mps_acc scale, __global const mps_acc* e,
+                                   __global const mps_acc* rowStencil, const mps_acc omega,
+                                   __global const mps_acc* inverseDiagonal, __global const mps_acc* t,
+                                   __global mps_acc* z) {
     const int i = get_global_id(0);
-    if (i < count && rowCell[i] >= 0) z[i] += scale * e[rowCell[i]];
+    if (i >= count) return;
+    const int a = packed[i];
+    mps_acc ti = t[i];
+    if (a >= 0) {
+        const int cx = a >> 20, cy = (a >> 10) & 1023, cz = a & 1023;
+        mps_acc ape = 0;
+        FOR_EACH_STENCIL_ENTRY_(cx, cy, cz, nx, ny, nz, k, j)
+            ape += rowStencil[k * count + i] * e[j];
+        END_EACH_STENCIL_ENTRY_
+        z[i] += scale * e[mgCellAt(cx, cy, cz, ny, nz)];
+        ti -= scale * ape;
+    }
+    z[i] += omega * inverseDiagonal[i] * ti;
 }
 
 /* A coarser level's residual (at `offset`): the residuals t of the level below (at fineOffset) summed by cell. */
