@@ -1,5 +1,5 @@
 /* The cell grids of the multigrid preconditioner (mps/Multigrid.hpp on the
- * cpu, opencl/DeviceMultigrid.hpp on the device). Level 1 aggregates the
+ * cpu, the OpenCL backend's DeviceMultigrid on the device). Level 1 aggregates the
  * rows of the pressure equation by the cell of the particle, cells as wide as
  * the largest neighbour radius over the box where the particles start
  * (StepConstants' particlesMin, particlesMax; those outside join the edge cells);

@@ -13,7 +13,7 @@
 // 1.5-2), the same sweeps again; on the coarsest level 2 x sweeps sweeps.
 // Each part is the same linear map every time and the cycle is symmetric,
 // so CG can take it. The device runs the same cycle
-// (opencl/DeviceMultigrid.hpp).
+// (the OpenCL backend's DeviceMultigrid).
 
 #include <array>
 #include <vector>
