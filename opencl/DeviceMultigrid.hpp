@@ -7,6 +7,8 @@
 // need not be the neighbour grid's cells and a system given without
 // particles (the solver's test entry) takes the same path.
 
+#include <array>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -15,8 +17,28 @@
 #include "DeviceProgram.hpp"
 #include "DeviceScan.hpp"
 #include "case/MpsSolution.hpp"
+#include "dictionary/InputError.hpp"
+#include "formulas/Multigrid.h"
+#include "mps/StepConstants.hpp"
 
 namespace mps {
+
+// The cells of level 1 over the particles' box (as the cpu's aggregateRows), checked against the packing of
+// multigrid.cl, 10 bits an axis: an InputError on the solver's settings, at the backend's start.
+inline std::array<cl_int, 3> multigridCells(const StepConstants& k) {
+    const double size = mps_multigrid_cell_size(k.model.largestRadius());
+    std::array<cl_int, 3> cells{1, 1, 1};
+    for (int d = 0; d < k.dimensions; ++d) {
+        const double n = std::floor((k.particlesMax[d] - k.particlesMin[d]) / size) + 1;
+        if (!(n <= 1023))
+            throw InputError(k.model.solver.where,
+                             "preconditioner multigrid on OpenCL: the particles' box spans " + std::to_string(n) +
+                                 " cells of the largest radius along axis " + std::to_string(d) +
+                                 ", more than 1023; use preconditioner Jacobi, or larger radii");
+        cells[d] = static_cast<cl_int>(n);
+    }
+    return cells;
+}
 
 template <class Real, class Acc>
 class DeviceMultigrid {
@@ -31,9 +53,7 @@ class DeviceMultigrid {
           n_(n),
           stencil_(dimensions == 3 ? 27 : 9) {
         for (cl_int c : cells)
-            if (c > 1023)  // multigrid.cl packs a row's cell in 10 bits an axis
-                throw std::runtime_error("preconditioner multigrid: the particles' box spans " + std::to_string(c) +
-                                         " cells of the largest radius along an axis, more than its 1023");
+            if (c > 1023) throw std::logic_error("multigrid cells past 1023 an axis (multigridCells checks them)");
         levels_.emplace_back();
         levels_.back().cells = cells;
         while (static_cast<int>(levels_.size()) + 1 < settings.maxLevels && levels_.back().count() > 1) {

@@ -14,6 +14,7 @@
 #include "DevicePressureSolver.hpp"
 #include "DeviceScan.hpp"
 #include "formulas/Laplacian.h"
+#include "formulas/Multigrid.h"
 #include "formulas/PressureGradient.h"
 #include "formulas/PressureSource.h"
 #include "mps/PressureSystem.hpp"
@@ -162,11 +163,8 @@ class DevicePressureEquation {
     // The multigrid's level-1 cell of every row (formulas/Multigrid.h): cells of the largest radius over the
     // particles' box, as the cpu's aggregateRows.
     void aggregateRows(const StepConstants& k, const DeviceParticles<Real>& s) {
-        const double size = k.model.largestRadius();
-        for (int d = 0; d < 3; ++d)
-            rowCells_[d] = d < k.dimensions
-                               ? static_cast<cl_int>(std::floor((k.particlesMax[d] - k.particlesMin[d]) / size)) + 1
-                               : 1;
+        const double size = mps_multigrid_cell_size(k.model.largestRadius());
+        rowCells_ = multigridCells(k);
         if (!rowCellMade_) {
             rowCell_ = program_.buffer<cl_int>(count_);
             rowCellMade_ = true;

@@ -48,6 +48,7 @@ class OpenClBackend : public Backend {
                    workGroupFor(choice.device)),
           sampler_(program_) {
         if (constants.model.spacing <= 0) throw std::logic_error("the OpenCL backend needs an MPS model");
+        if (constants.model.solver.preconditioner == "multigrid") multigridCells(constants);  // fits, or stops here
         log << "Program build: " << program_.buildSeconds << " s ("
             << buildOptions(constants, features, isDouble, isAccDouble, program_.workGroup, rowLanes_)
             << ")\n";

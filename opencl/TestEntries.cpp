@@ -1,6 +1,7 @@
 // Test entry points (OpenClBackend.hpp): the neighbour search and the solver alone, on given input.
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "DeviceCellList.hpp"
 #include "DevicePressureSolver.hpp"
@@ -80,6 +81,8 @@ PressureSolveReport solveOnDevice(const DeviceChoice& choice, const PressureSolv
     if (lanes == 8) solver.multigridOneLaunchCells = 0;
     DevicePressureOperator<Real> op;
     op.csr = A;
+    if (settings.preconditioner == "multigrid" && !aggregates)
+        throw std::logic_error("the multigrid preconditioner needs the rows' cells");
     if (aggregates) {
         op.rowCell = program.buffer<cl_int>(n);
         program.write(op.rowCell, std::vector<cl_int>(aggregates->ofRow.begin(), aggregates->ofRow.end()));

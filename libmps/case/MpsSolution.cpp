@@ -7,16 +7,17 @@ namespace {
 MultigridSettings readMultigrid(const Dictionary& d) {
     d.checkKeys({"sweeps", "omega", "coarseCorrection", "maxLevels"});
     MultigridSettings m;
-    m.sweeps = static_cast<int>(d.getIntegerOr("sweeps", m.sweeps));
-    if (m.sweeps < 1 || m.sweeps > 20) throw InputError(d.lookup("sweeps").where, "sweeps must lie in [1, 20]");
+    const long sweeps = d.getIntegerOr("sweeps", m.sweeps);
+    if (sweeps < 1 || sweeps > 20) throw InputError(d.lookup("sweeps").where, "sweeps must lie in [1, 20]");
+    m.sweeps = static_cast<int>(sweeps);
     m.omega = d.getScalarOr("omega", m.omega);
     if (!(m.omega > 0 && m.omega <= 1)) throw InputError(d.lookup("omega").where, "omega must lie in (0, 1]");
     m.coarseCorrection = d.getScalarOr("coarseCorrection", m.coarseCorrection);
     if (!(m.coarseCorrection > 0 && m.coarseCorrection < 2))
         throw InputError(d.lookup("coarseCorrection").where, "coarseCorrection must lie in (0, 2)");
-    m.maxLevels = static_cast<int>(d.getIntegerOr("maxLevels", m.maxLevels));
-    if (m.maxLevels < 2 || m.maxLevels > 30)
-        throw InputError(d.lookup("maxLevels").where, "maxLevels must lie in [2, 30]");
+    const long levels = d.getIntegerOr("maxLevels", m.maxLevels);
+    if (levels < 2 || levels > 30) throw InputError(d.lookup("maxLevels").where, "maxLevels must lie in [2, 30]");
+    m.maxLevels = static_cast<int>(levels);
     return m;
 }
 

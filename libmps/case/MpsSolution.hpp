@@ -8,7 +8,7 @@
 namespace mps {
 
 // `multigrid { ... }` of the p solver, for `preconditioner multigrid;` (mps/Multigrid.hpp): one V-cycle over
-// the particles and the cells of the neighbour grid, as many levels as halving the cells takes.
+// the particles and cells of the largest radius over their box, as many levels as halving the cells takes.
 struct MultigridSettings {
     int sweeps = 1;                 // weighted Jacobi sweeps before and after each coarse correction
     double omega = 0.8;             // the Jacobi weight

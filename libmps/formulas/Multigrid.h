@@ -16,6 +16,12 @@
 #include "formulas/Real.h"
 #endif
 
+#ifndef __OPENCL_VERSION__
+/* The side of a level-1 cell: the largest radius and a hair, so that a pair within the Laplacian radius lies
+ * in the same or adjacent cells even where rounding puts it at the radius across a cell edge (host only). */
+MPS_INLINE double mps_multigrid_cell_size(double largestRadius) { return largestRadius * (1 + 1e-4); }
+#endif
+
 /* Entries of a cell's stencil: 9 in 2D, 27 in 3D. */
 MPS_INLINE int mps_stencil_size(int dimensions) { return dimensions == 3 ? 27 : 9; }
 

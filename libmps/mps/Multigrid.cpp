@@ -72,10 +72,12 @@ void Multigrid::setup(const PressureSystem& system, const CellAggregates& aggreg
             const int b = aggregateOf_[system.column[e]];
             if (b < 0) continue;
             const auto cb = coordinatesOf(b, first.cells);
-            // Within one cell of each other, since the Laplacian radius is at most a cell (clamped to be safe
-            // at the domain's edges, where particles outside it share the edge cells).
+            // Within one cell of each other, since a cell is wider than the Laplacian radius (mps_multigrid_cell_size)
+            // and clamping particles outside the box into its edge cells only brings cells closer. An entry
+            // farther apart (aggregates not from the matrix's positions) is left out, as on the device.
             int d[3];
-            for (int k = 0; k < 3; ++k) d[k] = std::clamp(cb[k] - ca[k], -1, 1);
+            for (int k = 0; k < 3; ++k) d[k] = cb[k] - ca[k];
+            if (std::abs(d[0]) > 1 || std::abs(d[1]) > 1 || std::abs(d[2]) > 1) continue;
             first.stencil[static_cast<std::size_t>(a) * stencil_ + mps_stencil_entry(d[0], d[1], d[2], dimensions_)] +=
                 system.value[e];
         }

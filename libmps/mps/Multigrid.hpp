@@ -1,7 +1,7 @@
 #pragma once
 // The multigrid preconditioner of the pressure equation (`preconditioner
 // multigrid;`, settings in MultigridSettings): unsmoothed aggregation on the
-// cells of the neighbour grid (formulas/Multigrid.h), built from the
+// cells of the largest radius (formulas/Multigrid.h), built from the
 // assembled matrix at every step. Level 0 is the particles' rows; level 1
 // sums the rows of the equation (not the Dirichlet ones) by the cell of their
 // particle; each coarser level merges 2^D cells, until one cell is left or

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "formulas/Multigrid.h"
 #include "mps/Collision.hpp"
 #include "mps/ExplicitStep.hpp"
 #include "mps/PressureEquation.hpp"
@@ -99,7 +100,7 @@ PressureSolveReport ReferenceBackend::solvePressure() {
     const StepConstants& k = constants();
     if (k.model.solver.preconditioner == "multigrid") {
         aggregates_ = aggregateRows(state_.x, state_.y, state_.z, system_.inEquation, k.particlesMin, k.particlesMax,
-                                    k.model.largestRadius(), k.dimensions);
+                                    mps_multigrid_cell_size(k.model.largestRadius()), k.dimensions);
         PressureSolveReport report = solver_->solve(system_, state_.p, &aggregates_);
         report.matrixEntries = system_.value.size();
         return report;

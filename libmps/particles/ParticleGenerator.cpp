@@ -157,6 +157,7 @@ void particleBox(const Case& c, const Particles& particles, Vector3& min, Vector
             max[k] = std::max(max[k], coords[k][i] + reach[k]);
         }
     }
+    if (particles.size() == 0) min = max = {0, 0, 0};
     if (c.particles.dimensions == 2) min[2] = max[2] = 0;
 }
 

@@ -69,9 +69,9 @@ __kernel void multigridPackCells(const int count, __global const int* rowCell, c
     packed[i] = rowCell[i] >= 0 ? (cx << 20) | (cy << 10) | cz : -1;
 }
 
-/* Adds the entries of row i (its packed cell a) to sums, each at the offset of its column's cell from a. The
- * Laplacian radius is at most a cell, so offsets lie in {-1, 0, 1}^DIM (clamping particles outside the box into
- * its edge cells keeps them there). */
+/* Adds the entries of row i (its packed cell a) to sums, each at the offset of its column's cell from a. A cell
+ * is wider than the Laplacian radius, so offsets lie in {-1, 0, 1}^DIM (clamping particles outside the box into
+ * its edge cells keeps them there); one farther apart is left out, as on the cpu. */
 MPS_INLINE void mgAddRow(const int i, const int a, __global const int* rowStart, __global const int* column,
                          __global const REAL* value, __global const int* packed, mps_acc* sums) {
     for (int e = rowStart[i]; e < rowStart[i + 1]; ++e) {
@@ -79,6 +79,7 @@ MPS_INLINE void mgAddRow(const int i, const int a, __global const int* rowStart,
         if (b < 0) continue;
         const int dx = (b >> 20) - (a >> 20), dy = ((b >> 10) & 1023) - ((a >> 10) & 1023),
                   dz = (b & 1023) - (a & 1023);
+        if (abs(dx) > 1 || abs(dy) > 1 || abs(dz) > 1) continue;
         sums[mps_stencil_entry(dx, dy, dz, DIM)] += value[e];
     }
 }

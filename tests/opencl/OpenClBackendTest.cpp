@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "Lattice.hpp"
+#include "formulas/Multigrid.h"
 #include "OnDevice.hpp"
 #include "OpenClDevices.hpp"
 #include "TestCase.hpp"
@@ -150,11 +151,14 @@ TEST(OpenClBackend, SolversAgreeWithTheDirectSolve) {
     double norm = 0;
     for (double v : want) norm += v * v;
     norm = std::sqrt(norm);
-    // The multigrid's aggregates from the particles (where they are after the step: any cells will do).
+    // The multigrid's aggregates from the particles, where they are after the step: the matrix was made a
+    // pressure correction earlier, and its pairs' cells are still the same or adjacent (an entry two cells
+    // apart would be left out of the coarse operators on both backends).
     Particles after = s.particles;
     reference.getState(after);
-    const CellAggregates aggregates = aggregateRows(after.x, after.y, after.z, sys.inEquation, s.k.particlesMin,
-                                                    s.k.particlesMax, s.k.model.largestRadius(), s.k.dimensions);
+    const CellAggregates aggregates =
+        aggregateRows(after.x, after.y, after.z, sys.inEquation, s.k.particlesMin, s.k.particlesMax,
+                      mps_multigrid_cell_size(s.k.model.largestRadius()), s.k.dimensions);
     // Lanes per matrix row: the device's choice, and the GPU layouts (1 row in 8 or 32 work-items).
     for (std::size_t lanes : {0, 8, 32})
         for (const char* precision : {"double", "single"})
@@ -292,6 +296,23 @@ TEST(OpenClBackend, MultigridStepsMatchTheReference) {
     EXPECT_LT(t.position, 1e-9);
     EXPECT_LT(t.velocity, 1e-6);
     EXPECT_LT(t.pressure, 1e-5);
+}
+
+// multigrid.cl packs a row's cell in 10 bits an axis: a box of more cells is an error on the solver's entry when
+// the backend starts, before anything runs.
+TEST(OpenClBackend, MultigridRefusesABoxOfTooManyCells) {
+    CaseSetup s(tutorial("hydrostaticTank2D"));
+    s.k.model.solver.preconditioner = "multigrid";
+    s.k.particlesMax[0] = s.k.particlesMin[0] + 1100 * s.k.model.largestRadius();
+    std::ostringstream log;
+    try {
+        makeOpenClBackend(device(), s.k, {false}, log);
+        ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("system/mpsSolution"), std::string::npos) << what;
+        EXPECT_NE(what.find("more than 1023; use preconditioner Jacobi"), std::string::npos) << what;
+    }
 }
 
 // With the launch profile on (its table goes to standard error when a

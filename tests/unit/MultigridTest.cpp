@@ -9,6 +9,7 @@
 #include <random>
 
 #include "Lattice.hpp"
+#include "formulas/Multigrid.h"
 #include "mps/CellList.hpp"
 #include "mps/Multigrid.hpp"
 #include "mps/NeighbourList.hpp"
@@ -60,7 +61,8 @@ struct Tank {
         numberDensityAndSurface(k, list, p, n, p.surface);
         pressureSource(k, list, p, n, 1e-3, source);
         assemblePressureEquation(k, list, p, p.surface, source, {}, system);
-        aggregates = aggregateRows(p.x, p.y, p.z, system.inEquation, k.domainMin, k.domainMax, radius, dimensions);
+        aggregates = aggregateRows(p.x, p.y, p.z, system.inEquation, k.domainMin, k.domainMax,
+                                   mps_multigrid_cell_size(radius), dimensions);
     }
 };
 
