@@ -25,6 +25,7 @@ add_library(mps
   mps/PressureEquation.cpp
   mps/PressureSolver.cpp
   mps/Multigrid.cpp
+  mps/CellAggregates.cpp
   mps/PressureGradient.cpp
   mps/ParticleSampler.cpp
   mps/Backend.cpp

@@ -9,12 +9,6 @@ namespace mps {
 
 namespace {
 
-int cellCoordinate(double c, double origin, double cellSize, int n) {
-    const double f = std::floor((c - origin) / cellSize);
-    if (!(f >= 0)) return 0;
-    return f < n ? static_cast<int>(f) : n - 1;
-}
-
 std::array<int, 3> coordinatesOf(int cell, const std::array<int, 3>& n) {
     return {cell / (n[1] * n[2]), (cell / n[2]) % n[1], cell % n[2]};
 }
@@ -22,28 +16,6 @@ std::array<int, 3> coordinatesOf(int cell, const std::array<int, 3>& n) {
 int cellAt(int cx, int cy, int cz, const std::array<int, 3>& n) { return (cx * n[1] + cy) * n[2] + cz; }
 
 }  // namespace
-
-CellAggregates aggregateRows(const std::vector<double>& x, const std::vector<double>& y,
-                             const std::vector<double>& z, const std::vector<std::int32_t>& inEquation,
-                             const Vector3& boxMin, const Vector3& boxMax, double cellSize, int dimensions) {
-    CellAggregates a;
-    a.dimensions = dimensions;
-    for (int d = 0; d < dimensions; ++d)
-        a.cells[d] = static_cast<int>(std::floor((boxMax[d] - boxMin[d]) / cellSize)) + 1;
-    a.ofRow.resize(x.size());
-    const std::vector<double>* position[3] = {&x, &y, &z};
-    for (std::size_t i = 0; i < x.size(); ++i) {
-        if (!inEquation[i]) {
-            a.ofRow[i] = -1;
-            continue;
-        }
-        int c[3] = {0, 0, 0};
-        for (int d = 0; d < dimensions; ++d)
-            c[d] = cellCoordinate((*position[d])[i], boxMin[d], cellSize, a.cells[d]);
-        a.ofRow[i] = cellAt(c[0], c[1], c[2], a.cells);
-    }
-    return a;
-}
 
 void Multigrid::setup(const PressureSystem& system, const CellAggregates& aggregates,
                       const MultigridSettings& settings) {

@@ -18,25 +18,11 @@
 #include <array>
 #include <vector>
 
-#include "Vector3.hpp"
 #include "case/MpsSolution.hpp"
+#include "mps/CellAggregates.hpp"
 #include "mps/PressureSystem.hpp"
 
 namespace mps {
-
-// The level-1 cell of every row: -1 for a row not in the equation.
-struct CellAggregates {
-    int dimensions = 2;
-    std::array<int, 3> cells{1, 1, 1};  // of the level-1 grid
-    std::vector<int> ofRow;
-};
-
-// Cells `cellSize` wide from boxMin over the box (StepConstants' particlesMin, particlesMax: where the
-// particles start, not the whole domain, which is mostly empty). A particle outside it joins the nearest cell:
-// coordinates are clamped, which moves two particles' cells closer, never apart, so the stencils hold.
-CellAggregates aggregateRows(const std::vector<double>& x, const std::vector<double>& y,
-                             const std::vector<double>& z, const std::vector<std::int32_t>& inEquation,
-                             const Vector3& boxMin, const Vector3& boxMax, double cellSize, int dimensions);
 
 class Multigrid {
   public:
