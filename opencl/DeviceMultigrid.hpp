@@ -8,7 +8,6 @@
 // particles (the solver's test entry) takes the same path.
 
 #include <array>
-#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -19,6 +18,7 @@
 #include "case/MpsSolution.hpp"
 #include "dictionary/InputError.hpp"
 #include "formulas/Multigrid.h"
+#include "mps/CellAggregates.hpp"
 #include "mps/StepConstants.hpp"
 
 namespace mps {
@@ -26,10 +26,11 @@ namespace mps {
 // The cells of level 1 over the particles' box (as the cpu's aggregateRows), checked against the packing of
 // multigrid.cl, 10 bits an axis: an InputError on the solver's settings, at the backend's start.
 inline std::array<cl_int, 3> multigridCells(const StepConstants& k) {
-    const double size = mps_multigrid_cell_size(k.model.largestRadius());
+    const std::array<double, 3> across = cellsAcross(
+        k.particlesMin, k.particlesMax, mps_multigrid_cell_size(k.model.largestRadius()), k.dimensions);
     std::array<cl_int, 3> cells{1, 1, 1};
     for (int d = 0; d < k.dimensions; ++d) {
-        const double n = std::floor((k.particlesMax[d] - k.particlesMin[d]) / size) + 1;
+        const double n = across[d];
         if (!(n <= 1023))
             throw InputError(k.model.solver.where,
                              "preconditioner multigrid on OpenCL: the particles' box spans " + std::to_string(n) +
@@ -51,14 +52,14 @@ class DeviceMultigrid {
           program_(program),
           settings_(settings),
           n_(n),
-          stencil_(dimensions == 3 ? 27 : 9) {
+          stencil_(mps_stencil_size(dimensions)) {
         for (cl_int c : cells)
             if (c > 1023) throw std::logic_error("multigrid cells past 1023 an axis (multigridCells checks them)");
         levels_.emplace_back();
         levels_.back().cells = cells;
         while (static_cast<int>(levels_.size()) + 1 < settings.maxLevels && levels_.back().count() > 1) {
             Level coarse = levels_.back();
-            for (int d = 0; d < dimensions; ++d) coarse.cells[d] = (coarse.cells[d] + 1) / 2;
+            for (int d = 0; d < dimensions; ++d) coarse.cells[d] = mps_coarser_cells(coarse.cells[d]);
             levels_.push_back(coarse);
         }
         // The levels' cells packed one after the other, and their table for the one-launch cycle.

@@ -22,6 +22,15 @@
 MPS_INLINE double mps_multigrid_cell_size(double largestRadius) { return largestRadius * (1 + 1e-4); }
 #endif
 
+/* The index of cell (cx, cy, cz) of a level of nx x ny x nz cells, and its inverse. */
+MPS_INLINE int mps_cell_at(int cx, int cy, int cz, int ny, int nz) { return (cx * ny + cy) * nz + cz; }
+
+MPS_INLINE void mps_cell_coordinates(int c, int ny, int nz, int* cx, int* cy, int* cz) {
+    *cx = c / (ny * nz);
+    *cy = (c / nz) % ny;
+    *cz = c % nz;
+}
+
 /* Entries of a cell's stencil: 9 in 2D, 27 in 3D. */
 MPS_INLINE int mps_stencil_size(int dimensions) { return dimensions == 3 ? 27 : 9; }
 

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "formulas/Multigrid.h"
+
 namespace mps {
 
 namespace {
@@ -15,13 +17,19 @@ int cellCoordinate(double c, double origin, double cellSize, int n) {
 
 }  // namespace
 
+std::array<double, 3> cellsAcross(const Vector3& boxMin, const Vector3& boxMax, double cellSize, int dimensions) {
+    std::array<double, 3> n{1, 1, 1};
+    for (int d = 0; d < dimensions; ++d) n[d] = std::floor((boxMax[d] - boxMin[d]) / cellSize) + 1;
+    return n;
+}
+
 CellAggregates aggregateRows(const std::vector<double>& x, const std::vector<double>& y,
                              const std::vector<double>& z, const std::vector<std::int32_t>& inEquation,
                              const Vector3& boxMin, const Vector3& boxMax, double cellSize, int dimensions) {
     CellAggregates a;
     a.dimensions = dimensions;
-    for (int d = 0; d < dimensions; ++d)
-        a.cells[d] = static_cast<int>(std::floor((boxMax[d] - boxMin[d]) / cellSize)) + 1;
+    const std::array<double, 3> across = cellsAcross(boxMin, boxMax, cellSize, dimensions);
+    for (int d = 0; d < 3; ++d) a.cells[d] = static_cast<int>(across[d]);
     a.ofRow.resize(x.size());
     const std::vector<double>* position[3] = {&x, &y, &z};
     for (std::size_t i = 0; i < x.size(); ++i) {
@@ -32,7 +40,7 @@ CellAggregates aggregateRows(const std::vector<double>& x, const std::vector<dou
         int c[3] = {0, 0, 0};
         for (int d = 0; d < dimensions; ++d)
             c[d] = cellCoordinate((*position[d])[i], boxMin[d], cellSize, a.cells[d]);
-        a.ofRow[i] = (c[0] * a.cells[1] + c[1]) * a.cells[2] + c[2];  // as formulas/Multigrid.h numbers cells
+        a.ofRow[i] = mps_cell_at(c[0], c[1], c[2], a.cells[1], a.cells[2]);
     }
     return a;
 }

@@ -17,6 +17,10 @@ struct CellAggregates {
     std::vector<int> ofRow;
 };
 
+// The cells `cellSize` wide across the box along each axis (1 beyond `dimensions`), as a double so that a caller
+// can check a count before it narrows it.
+std::array<double, 3> cellsAcross(const Vector3& boxMin, const Vector3& boxMax, double cellSize, int dimensions);
+
 // Cells `cellSize` wide from boxMin over the box (StepConstants' particlesMin, particlesMax: where the
 // particles start, not the whole domain, which is mostly empty). A particle outside it joins the nearest cell:
 // coordinates are clamped, which moves two particles' cells closer, never apart, so the stencils hold.

@@ -10,10 +10,12 @@ namespace mps {
 namespace {
 
 std::array<int, 3> coordinatesOf(int cell, const std::array<int, 3>& n) {
-    return {cell / (n[1] * n[2]), (cell / n[2]) % n[1], cell % n[2]};
+    std::array<int, 3> c;
+    mps_cell_coordinates(cell, n[1], n[2], &c[0], &c[1], &c[2]);
+    return c;
 }
 
-int cellAt(int cx, int cy, int cz, const std::array<int, 3>& n) { return (cx * n[1] + cy) * n[2] + cz; }
+int cellAt(int cx, int cy, int cz, const std::array<int, 3>& n) { return mps_cell_at(cx, cy, cz, n[1], n[2]); }
 
 }  // namespace
 

@@ -22,10 +22,6 @@
 
 #define STENCIL_ (DIM == 3 ? 27 : 9)
 
-MPS_INLINE int mgCellAt(const int cx, const int cy, const int cz, const int ny, const int nz) {
-    return (cx * ny + cy) * nz + cz;
-}
-
 /* The level-1 cell of each row: cells `cellSize` wide from the grid's corner, -1 for a row off the equation. */
 __kernel void multigridRowCells(const int count, __global const REAL* x, __global const REAL* y,
                                 __global const REAL* z, __global const int* equationRow, const REAL gridX,
@@ -51,12 +47,6 @@ __kernel void multigridIdentity(const int count, __global int* id) {
     if (i < count) id[i] = i;
 }
 
-MPS_INLINE void mgCoordinates(const int c, const int ny, const int nz, int* cx, int* cy, int* cz) {
-    *cx = c / (ny * nz);
-    *cy = (c / nz) % ny;
-    *cz = c % nz;
-}
-
 /* A row's level-1 cell coordinates packed in one int, 10 bits each (DeviceMultigrid.hpp checks that the cells
  * fit), so that the loops over a row's entries take offsets by shifts instead of divisions; -1 off the
  * equation. */
@@ -65,7 +55,7 @@ __kernel void multigridPackCells(const int count, __global const int* rowCell, c
     const int i = get_global_id(0);
     if (i >= count) return;
     int cx = 0, cy = 0, cz = 0;
-    if (rowCell[i] >= 0) mgCoordinates(rowCell[i], ny, nz, &cx, &cy, &cz);
+    if (rowCell[i] >= 0) mps_cell_coordinates(rowCell[i], ny, nz, &cx, &cy, &cz);
     packed[i] = rowCell[i] >= 0 ? (cx << 20) | (cy << 10) | cz : -1;
 }
 
@@ -126,14 +116,14 @@ __kernel void multigridFirstStencils(const int cells, const int count, __global 
             for (int oz_ = -1; oz_ <= 1; ++oz_, ++k) {                                            \
                 const int jx_ = cx + ox_, jy_ = cy + oy_, jz_ = cz + oz_;                          \
                 if (jx_ < 0 || jy_ < 0 || jz_ < 0 || jx_ >= nx || jy_ >= ny || jz_ >= nz) continue; \
-                const int j = mgCellAt(jx_, jy_, jz_, ny, nz);
+                const int j = mps_cell_at(jx_, jy_, jz_, ny, nz);
 #else
 #define FOR_EACH_STENCIL_ENTRY_(cx, cy, cz, nx, ny, nz, k, j)             \
     for (int ox_ = -1, k = 0; ox_ <= 1; ++ox_)                           \
         for (int oy_ = -1; oy_ <= 1; ++oy_, ++k) {                        \
             const int jx_ = cx + ox_, jy_ = cy + oy_;                      \
             if (jx_ < 0 || jy_ < 0 || jx_ >= nx || jy_ >= ny) continue;    \
-            const int j = mgCellAt(jx_, jy_, 0, ny, nz);
+            const int j = mps_cell_at(jx_, jy_, 0, ny, nz);
 #endif
 #define END_EACH_STENCIL_ENTRY_ }
 
@@ -143,13 +133,13 @@ MPS_INLINE void mgCoarsenCell(const int c, const int fx, const int fy, const int
                               __global const mps_acc* fine, __global mps_acc* stencil,
                               __global mps_acc* inverseDiagonal) {
     int x, y, z;
-    mgCoordinates(c, cy, cz, &x, &y, &z);
+    mps_cell_coordinates(c, cy, cz, &x, &y, &z);
     mps_acc sums[STENCIL_];
     for (int k = 0; k < STENCIL_; ++k) sums[k] = 0;
     for (int ix = 2 * x; ix < min(2 * x + 2, fx); ++ix)
         for (int iy = 2 * y; iy < min(2 * y + 2, fy); ++iy)
             for (int iz = 2 * z; iz < min(2 * z + 2, fz); ++iz) {
-                const int f = mgCellAt(ix, iy, iz, fy, fz);
+                const int f = mps_cell_at(ix, iy, iz, fy, fz);
                 for (int k = 0; k < STENCIL_; ++k) {
                     const mps_acc a = fine[f * STENCIL_ + k];
                     if (a == 0) continue;
@@ -192,7 +182,7 @@ MPS_INLINE mps_acc mgCellResidual(const int c, const int nx, const int ny, const
                                   __global const mps_acc* stencil, __global const mps_acc* x,
                                   __global const mps_acc* b) {
     int cx, cy, cz;
-    mgCoordinates(c, ny, nz, &cx, &cy, &cz);
+    mps_cell_coordinates(c, ny, nz, &cx, &cy, &cz);
     __global const mps_acc* row = stencil + c * STENCIL_;
     mps_acc ax = 0;
     FOR_EACH_STENCIL_ENTRY_(cx, cy, cz, nx, ny, nz, k, j)
@@ -205,18 +195,18 @@ MPS_INLINE mps_acc mgCellResidual(const int c, const int nx, const int ny, const
 MPS_INLINE mps_acc mgChildrenSum(const int c, const int fx, const int fy, const int fz, const int cy,
                                  const int cz, __global const mps_acc* t) {
     int x, y, z;
-    mgCoordinates(c, cy, cz, &x, &y, &z);
+    mps_cell_coordinates(c, cy, cz, &x, &y, &z);
     mps_acc sum = 0;
     for (int ix = 2 * x; ix < min(2 * x + 2, fx); ++ix)
         for (int iy = 2 * y; iy < min(2 * y + 2, fy); ++iy)
-            for (int iz = 2 * z; iz < min(2 * z + 2, fz); ++iz) sum += t[mgCellAt(ix, iy, iz, fy, fz)];
+            for (int iz = 2 * z; iz < min(2 * z + 2, fz); ++iz) sum += t[mps_cell_at(ix, iy, iz, fy, fz)];
     return sum;
 }
 
 MPS_INLINE int mgParent(const int f, const int fy, const int fz, const int cy, const int cz) {
     int x, y, z;
-    mgCoordinates(f, fy, fz, &x, &y, &z);
-    return mgCellAt(x >> 1, y >> 1, z >> 1, cy, cz);
+    mps_cell_coordinates(f, fy, fz, &x, &y, &z);
+    return mps_cell_at(x >> 1, y >> 1, z >> 1, cy, cz);
 }
 
 /* t = r - A e on a level's cells. */
@@ -256,7 +246,7 @@ __kernel void multigridCorrectRows(const int count, __global const int* packed, 
         FOR_EACH_STENCIL_ENTRY_(cx, cy, cz, nx, ny, nz, k, j)
             ape += rowStencil[k * count + i] * e[j];
         END_EACH_STENCIL_ENTRY_
-        z[i] += scale * e[mgCellAt(cx, cy, cz, ny, nz)];
+        z[i] += scale * e[mps_cell_at(cx, cy, cz, ny, nz)];
         ti -= scale * ape;
     }
     z[i] += omega * inverseDiagonal[i] * ti;
