@@ -1,9 +1,9 @@
 #pragma once
 // The pressure equation on the device (ppe.cl, mps.cl's pressureSource): the
-// source of every particle, then (where surfacePressure extrapolates) the
-// surface particles' values, then the CSR rows by row counts, a scan and a
-// fill, then the rows cut off from every surface particle. The matrix
-// buffers grow as the run needs and are kept.
+// source of every particle and the entries of its row, then (where
+// surfacePressure extrapolates) the surface particles' values, then the CSR
+// rows by a scan of the counts and a fill, then the rows cut off from every
+// surface particle. The matrix buffers grow as the run needs and are kept.
 
 #include <algorithm>
 #include <array>
@@ -42,14 +42,15 @@ class DevicePressureEquation {
                 double dt) {
         const MpsModel& m = k.model;
         program_.run("pressureSource", count_, n(), s.real[X], s.real[Y], s.real[Z], s.real[U], s.real[V],
-                     s.real[W], s.integer[TYPE], grid, s.real[N_STAR], real(m.n0NumberDensity),
-                     real(mps_density_source_factor(m.rho, dt)),
+                     s.real[W], s.integer[TYPE], s.integer[SURFACE], grid, s.real[N_STAR],
+                     real(m.n0NumberDensity), real(mps_density_source_factor(m.rho, dt)),
                      real(mps_divergence_source_factor(m.gamma, m.rho, dt)), real(m.gamma),
                      real(m.reGradient), real(mps_gradient_scale(k.dimensions, m.n0Gradient)),
-                     real(mps_rate_source_factor(m.rho, dt)), real(m.rateNorm), real(m.reNumberDensity), source_);
+                     real(mps_rate_source_factor(m.rho, dt)), real(m.rateNorm), real(m.reNumberDensity),
+                     real(m.reLaplacian), source_, rowCount_);
     }
 
-    // The rows from the source of source(); reads back the number of entries.
+    // The rows from the source and the row counts of source(); reads back the number of entries.
     void assemble(const StepConstants& k, const DeviceParticles<Real>& s, const GridArgs<Real>& grid) {
         const MpsModel& m = k.model;
         if (m.extrapolatesSurface()) {
@@ -62,8 +63,6 @@ class DevicePressureEquation {
                          s.integer[SURFACE], grid, real(m.reGradient), real(m.surfaceDistance), s.real[P],
                          surfaceValue_);
         }
-        program_.run("rowCounts", count_, n(), s.real[X], s.real[Y], s.real[Z], s.integer[TYPE],
-                     s.integer[SURFACE], grid, real(m.reLaplacian), rowCount_);
         rowScan_.exclusive(program_, rowCount_, csr.rowStart, count_ + 1);
         cl_int total = 0;
         program_.queue.enqueueReadBuffer(csr.rowStart, CL_TRUE, count_ * sizeof(cl_int), sizeof(cl_int),

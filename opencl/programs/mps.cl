@@ -166,30 +166,40 @@ __kernel void numberDensity(const int count, __global const REAL* x, __global co
     surface[i] = mps_on_surface(SURFACE_DETECTION, type[i], sum, DIM, n0, beta, asymmetryThreshold) ? 1 : 0;
 }
 
-/* Source of the pressure equation (formulas/PressureSource.h). */
+/* Source of the pressure equation (formulas/PressureSource.h), and in the same
+ * walk over the neighbours the entries of each CSR row (ppe.cl's fillRows
+ * writes them): the diagonal and the neighbours with pressure, off the
+ * surface, within the Laplacian radius. One walk for both saves a neighbour
+ * pass of the assembly. */
 __kernel void pressureSource(const int count, __global const REAL* x, __global const REAL* y,
                              __global const REAL* z, __global const REAL* u, __global const REAL* v,
-                             __global const REAL* w, __global const int* type, GRID_PARAMS,
-                             __global const REAL* nStar, const REAL n0,
+                             __global const REAL* w, __global const int* type, __global const int* surface,
+                             GRID_PARAMS, __global const REAL* nStar, const REAL n0,
                              const REAL densityFactor,    /* mps_density_source_factor */
                              const REAL divergenceFactor, /* mps_divergence_source_factor */
                              const REAL gamma, const REAL reGradient,
                              const REAL gradientScale, /* mps_gradient_scale */
                              const REAL rateFactor,    /* mps_rate_source_factor */
-                             const REAL rateNorm, const REAL reNumberDensity, __global REAL* source) {
+                             const REAL rateNorm, const REAL reNumberDensity, const REAL reLaplacian,
+                             __global REAL* source, __global int* rowCount) {
     const int i = get_global_id(0);
     if (i >= count) return;
     /* One velocity sum: the divergence (mixed) or Dn/Dt (higherOrder, errorCompensating), at its radius. */
     const bool divergence = mps_source_needs_divergence(PRESSURE_SOURCE, type[i]);
     const bool rate = mps_source_needs_rate(PRESSURE_SOURCE, type[i]);
+    const bool inEquation = mps_in_equation(type[i], surface[i]);
     mps_acc sum = 0;
-    if (divergence || rate) {
+    int entries = 1; /* the diagonal */
+    if (divergence || rate || inEquation) {
         const REAL xi = x[i], yi = y[i], zi = z[i], ui = u[i], vi = v[i], wi = w[i];
-        const REAL re = rate ? reNumberDensity : reGradient, re2 = re * re;
+        const REAL re = rate ? reNumberDensity : reGradient;
+        const REAL re2 = (divergence || rate) ? re * re : 0;
+        const REAL rowRe2 = inEquation ? reLaplacian * reLaplacian : 0;
         FOR_EACH_NEIGHBOUR(xi, yi, zi, j)
             if (j == i) continue;
             const REAL dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
             const REAL r2 = dx * dx + dy * dy + dz * dz;
+            if (r2 < rowRe2 && mps_has_pressure(type[j]) && !surface[j]) ++entries;
             if (r2 >= re2) continue;
             if (rate)
                 mps_density_rate_add(&sum, KERNEL, re, r2, dx, dy, dz, u[j] - ui, v[j] - vi, w[j] - wi);
@@ -200,6 +210,7 @@ __kernel void pressureSource(const int count, __global const REAL* x, __global c
     source[i] = mps_pressure_source(PRESSURE_SOURCE, type[i], nStar[i], n0, densityFactor, divergenceFactor,
                                     gamma, divergence ? mps_velocity_divergence(gradientScale, sum) : 0,
                                     rateFactor, rateNorm, rate ? sum : 0);
+    rowCount[i] = entries;
 }
 
 __kernel void clampNegative(const int count, __global REAL* p) {

@@ -1,7 +1,8 @@
 /* The pressure equation in CSR, one row per particle
  * (formulas/PressureEquation.h: the rows and their rules):
- * [surfacePressure ->] rowCounts -> exclusive scan (row starts, host side) -> fillRows, then the
- * rows cut off from every surface particle get their diagonal multiplied
+ * the rows' entries counted (in mps.cl's pressureSource) [-> surfacePressure]
+ * -> exclusive scan (row starts, host side) -> fillRows, then the rows cut
+ * off from every surface particle get their diagonal multiplied
  * (seedReached, spreadReached until nothing changes, doubleUnreached).
  * Columns come out ascending: neighbours are visited in cell order and the
  * arrays are sorted by cell. */
@@ -38,23 +39,6 @@ __kernel void takeDirichletValues(const int count, __global const int* equationR
     if (i < count && !equationRow[i]) p[i] = rhs[i];
 }
 #endif
-
-__kernel void rowCounts(const int count, __global const REAL* x, __global const REAL* y,
-                        __global const REAL* z, __global const int* type, __global const int* surface,
-                        GRID_PARAMS, const REAL reLaplacian, __global int* rowCount) {
-    const int i = get_global_id(0);
-    if (i >= count) return;
-    int entries = 1; /* the diagonal */
-    if (mps_in_equation(type[i], surface[i])) {
-        const REAL xi = x[i], yi = y[i], zi = z[i], re2 = reLaplacian * reLaplacian;
-        FOR_EACH_NEIGHBOUR(xi, yi, zi, j)
-            if (j == i || !mps_has_pressure(type[j]) || surface[j]) continue;
-            const REAL dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
-            if (dx * dx + dy * dy + dz * dz < re2) ++entries;
-        END_EACH_NEIGHBOUR
-    }
-    rowCount[i] = entries;
-}
 
 __kernel void fillRows(const int count, __global const REAL* x, __global const REAL* y,
                        __global const REAL* z, __global const int* type, __global const int* surface,
