@@ -120,11 +120,12 @@ class DeviceMultigrid {
         }
     }
 
-    // z = M^-1 r, one V-cycle.
-    void apply(const Operator& A, const cl::Buffer& r, cl::Buffer& z) {
+    // z = M^-1 r, one V-cycle. `started`: z holds the first sweep, omega D^-1 r, already (the solver's
+    // updates make it on their way).
+    void apply(const Operator& A, const cl::Buffer& r, cl::Buffer& z, bool started = false) {
         const Acc omega = static_cast<Acc>(settings_.omega), scale = static_cast<Acc>(settings_.coarseCorrection);
         const Level& first = levels_.front();
-        program_.run("multigridJacobiStart", n_, count(), cl_int(0), omega, inverseDiagonal_, r, z);
+        if (!started) program_.run("multigridJacobiStart", n_, count(), cl_int(0), omega, inverseDiagonal_, r, z);
         for (int s = 1; s < settings_.sweeps; ++s) sweepRows(A, r, z);
         residualOfRows(A, r, z);
         program_.run("multigridRestrictRows", first.count(), first.size(), cellStart_, order_, rowResidual_, r_);

@@ -88,9 +88,9 @@ class DevicePressureSolver {
             program_.run("copyVector", n_, n, r_, r0_);
             program_.fill(p_, Acc(0), n_);
             program_.fill(q_, Acc(0), n_);  // v
-            program_.run("bicgDirection", n_, n, scalars_, r_, q_, inverseDiagonal_, p_,
+            program_.run("bicgDirection", n_, n, scalars_, r_, q_, inverseDiagonal_, zScale(), p_,
                          y_[0]);  // beta = 0: p = r
-            if (multigrid_) multigrid_->apply(A, p_, y_[0]);
+            if (multigrid_) multigrid_->apply(A, p_, y_[0], true);
         }
         for (int it = 1; it <= settings_.maxIter; ++it) {
             // BiCGSTAB's y alternates between two buffers: the direction for
@@ -136,9 +136,9 @@ class DevicePressureSolver {
             return;
         }
         reduce(OP_CG_ALPHA);
-        program_.run("cgUpdate", n_, n, scalars_, p_, q_, inverseDiagonal_, x, r_, z_, partial_);
-        if (multigrid_) {  // z = M^-1 r again, and the sums r.z, r.r of it
-            multigrid_->apply(A, r_, z_);
+        program_.run("cgUpdate", n_, n, scalars_, p_, q_, inverseDiagonal_, zScale(), x, r_, z_, partial_);
+        if (multigrid_) {  // z = M^-1 r from the first sweep cgUpdate made, and the sums r.z, r.r of it
+            multigrid_->apply(A, r_, z_, true);
             program_.run("residualDots", n_, n, r_, z_, partial_);
         }
         reduce(OP_CG_BETA);
@@ -155,8 +155,8 @@ class DevicePressureSolver {
                          z_);
         else {
             reduce(OP_BICG_ALPHA);
-            program_.run("bicgHalfStep", n_, n, scalars_, r_, q_, inverseDiagonal_, s_, z_);
-            if (multigrid_) multigrid_->apply(A, s_, z_);
+            program_.run("bicgHalfStep", n_, n, scalars_, r_, q_, inverseDiagonal_, zScale(), s_, z_);
+            if (multigrid_) multigrid_->apply(A, s_, z_, true);
         }
         multiply(A, z_, t_, s_);
         if (fused_) {
@@ -167,9 +167,12 @@ class DevicePressureSolver {
         reduce(OP_BICG_OMEGA);
         program_.run("bicgUpdate", n_, n, scalars_, y, z_, s_, t_, r0_, x, r_, partial_);
         reduce(OP_BICG_RHO);
-        program_.run("bicgDirection", n_, n, scalars_, r_, q_, inverseDiagonal_, p_, yNext);
-        if (multigrid_) multigrid_->apply(A, p_, yNext);
+        program_.run("bicgDirection", n_, n, scalars_, r_, q_, inverseDiagonal_, zScale(), p_, yNext);
+        if (multigrid_) multigrid_->apply(A, p_, yNext, true);
     }
+
+    // The factor of D^-1 in the updates' z: 1 for Jacobi's M^-1, omega for the multigrid cycle's first sweep.
+    Acc zScale() const { return static_cast<Acc>(multigrid_ ? settings_.multigrid.omega : 1.0); }
 
     void reduce(int operation) {
         program_.run("reduceScalars", program_.workGroup, static_cast<cl_int>(groups_), partial_,

@@ -163,11 +163,13 @@ __kernel void copyVector(const int n, __global const mps_acc* from, __global mps
     if (i < n) to[i] = from[i];
 }
 
-/* CG: x += alpha p, r -= alpha q, z = M^-1 r; partials r.z and r.r. */
+/* CG: x += alpha p, r -= alpha q, z = zScale D^-1 r; partials r.z and r.r.
+ * zScale 1: Jacobi's z = M^-1 r. With multigrid, omega: the cycle's first
+ * sweep, which the cycle then takes from z (and residualDots the partials). */
 __kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1))) void cgUpdate(
     const int n, __global const mps_acc* scalars, __global const mps_acc* p, __global const mps_acc* q,
-    __global const mps_acc* inverseDiagonal, __global mps_acc* x, __global mps_acc* r, __global mps_acc* z,
-    __global mps_acc* partial) {
+    __global const mps_acc* inverseDiagonal, const mps_acc zScale, __global mps_acc* x, __global mps_acc* r,
+    __global mps_acc* z, __global mps_acc* partial) {
     __local mps_acc sa[WORK_GROUP], sb[WORK_GROUP];
     const int i = get_global_id(0);
     mps_acc rz = 0, rr = 0;
@@ -176,7 +178,7 @@ __kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1))) void cgUpdate(
         x[i] += alpha * p[i];
         const mps_acc ri = r[i] - alpha * q[i];
         r[i] = ri;
-        const mps_acc zi = inverseDiagonal[i] * ri;
+        const mps_acc zi = zScale * inverseDiagonal[i] * ri;
         z[i] = zi;
         rz = ri * zi;
         rr = ri * ri;
@@ -191,26 +193,26 @@ __kernel void cgDirection(const int n, __global const mps_acc* scalars, __global
     if (i < n) p[i] = z[i] + scalars[S_BETA] * p[i];
 }
 
-/* BiCGSTAB: p = r + beta (p - omega v), y = M^-1 p. */
+/* BiCGSTAB: p = r + beta (p - omega v), y = zScale D^-1 p (zScale as cgUpdate's). */
 __kernel void bicgDirection(const int n, __global const mps_acc* scalars, __global const mps_acc* r,
                             __global const mps_acc* v, __global const mps_acc* inverseDiagonal,
-                            __global mps_acc* p, __global mps_acc* y) {
+                            const mps_acc zScale, __global mps_acc* p, __global mps_acc* y) {
     const int i = get_global_id(0);
     if (i >= n) return;
     const mps_acc pi = r[i] + scalars[S_BETA] * (p[i] - scalars[S_OMEGA] * v[i]);
     p[i] = pi;
-    y[i] = inverseDiagonal[i] * pi;
+    y[i] = zScale * inverseDiagonal[i] * pi;
 }
 
-/* BiCGSTAB: s = r - alpha v, z = M^-1 s. */
+/* BiCGSTAB: s = r - alpha v, z = zScale D^-1 s (zScale as cgUpdate's). */
 __kernel void bicgHalfStep(const int n, __global const mps_acc* scalars, __global const mps_acc* r,
                            __global const mps_acc* v, __global const mps_acc* inverseDiagonal,
-                           __global mps_acc* s, __global mps_acc* z) {
+                           const mps_acc zScale, __global mps_acc* s, __global mps_acc* z) {
     const int i = get_global_id(0);
     if (i >= n) return;
     const mps_acc si = r[i] - scalars[S_ALPHA] * v[i];
     s[i] = si;
-    z[i] = inverseDiagonal[i] * si;
+    z[i] = zScale * inverseDiagonal[i] * si;
 }
 
 /* BiCGSTAB: x += alpha y + omega z, r = s - omega t; partials r0.r and r.r. */
