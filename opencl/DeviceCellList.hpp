@@ -49,19 +49,20 @@ class DeviceCellList {
         key_ = program.buffer<cl_int>(count);
         perCell_ = program.buffer<cl_int>(cellCount_ + 1);
         fill_ = program.buffer<cl_int>(cellCount_);
+        // Zero once: each sort leaves them zero for the next (cells.cl).
+        program.fill(perCell_, cl_int(0), cellCount_ + 1);
+        program.fill(fill_, cl_int(0), cellCount_);
     }
 
     // Sorts by the cell of (x, y, z), by id inside a cell.
     void sort(const cl::Buffer& x, const cl::Buffer& y, const cl::Buffer& z, const cl::Buffer& id) {
         const cl_int n = static_cast<cl_int>(count_);
-        program_.fill(perCell_, cl_int(0), cellCount_ + 1);
-        program_.fill(fill_, cl_int(0), cellCount_);
         program_.run("cellKeys", count_, n, x, y, z, grid.x, grid.y, grid.z, grid.cellSize, grid.nx, grid.ny,
                      grid.nz, key_, perCell_);
-        scan_.exclusive(program_, perCell_, grid.cellStart, cellCount_ + 1);
+        scan_.exclusive(program_, perCell_, grid.cellStart, cellCount_ + 1, true);  // and zeroes perCell_
         program_.run("scatterToCells", count_, n, key_, grid.cellStart, fill_, order);
         program_.run("sortWithinCells", cellCount_, static_cast<cl_int>(cellCount_), grid.cellStart, id,
-                     order);
+                     order, fill_);  // and zeroes fill_
     }
 
     std::size_t cellCount() const { return cellCount_; }

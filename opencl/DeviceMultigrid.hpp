@@ -101,12 +101,14 @@ class DeviceMultigrid {
         rowCell_ = A.rowCell;
         const Level& first = levels_.front();
         const cl_int cells1 = static_cast<cl_int>(first.count());
+        // Filled here, not cleared by the scan and sortWithinCells as the neighbour grid's are: the bin of the rows
+        // off the equation is past the cells sortWithinCells visits, and these cells are few.
         program_.fill(perCell_, cl_int(0), first.count() + 2);
         program_.fill(fill_, cl_int(0), first.count() + 1);
         program_.run("multigridCountRows", n_, count(), rowCell_, cells1, key_, perCell_);
         scan_.exclusive(program_, perCell_, cellStart_, first.count() + 2);
         program_.run("scatterToCells", n_, count(), key_, cellStart_, fill_, order_);
-        program_.run("sortWithinCells", first.count(), cells1, cellStart_, identity_, order_);
+        program_.run("sortWithinCells", first.count(), cells1, cellStart_, identity_, order_, fill_);
         program_.run("multigridPackCells", n_, count(), rowCell_, first.cells[1], first.cells[2], packed_);
         program_.run("multigridRowStencils", n_, count(), A.csr.rowStart, A.csr.column, A.csr.value, packed_,
                      rowStencil_);

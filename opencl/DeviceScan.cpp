@@ -2,9 +2,11 @@
 
 namespace mps {
 
-void DeviceScan::exclusive(DeviceProgram& program, const cl::Buffer& in, cl::Buffer& out, std::size_t n) {
+void DeviceScan::exclusive(DeviceProgram& program, const cl::Buffer& in, cl::Buffer& out, std::size_t n,
+                           bool clearIn) {
+    const cl_int clear = clearIn ? 1 : 0;
     if (program.partialPerItem) {
-        program.run("scanSerially", 1, static_cast<cl_int>(n), in, out);
+        program.run("scanSerially", 1, static_cast<cl_int>(n), in, clear, out);
         return;
     }
     const std::size_t blocks = program.groupsFor(n);
@@ -21,13 +23,13 @@ void DeviceScan::exclusive(DeviceProgram& program, const cl::Buffer& in, cl::Buf
         }
         if (sums == 1) break;
     }
-    program.run("scanBlocks", n, static_cast<cl_int>(n), in, out, levels_[0].sums);
+    program.run("scanBlocks", n, static_cast<cl_int>(n), in, clear, out, levels_[0].sums);
     if (blocks == 1) return;
     // Scan the block sums level by level, then add each level back into the one below.
     std::vector<std::size_t> sizes{blocks};
     for (std::size_t d = 0; sizes.back() > 1; ++d) {
         const std::size_t m = sizes.back();
-        program.run("scanBlocks", m, static_cast<cl_int>(m), levels_[d].sums, levels_[d].scanned,
+        program.run("scanBlocks", m, static_cast<cl_int>(m), levels_[d].sums, cl_int(0), levels_[d].scanned,
                     levels_[d + 1].sums);
         sizes.push_back(program.groupsFor(m));
     }

@@ -11,8 +11,10 @@ namespace mps {
 
 class DeviceScan {
   public:
-    // out[i] = in[0] + ... + in[i - 1] for i < n.
-    void exclusive(DeviceProgram& program, const cl::Buffer& in, cl::Buffer& out, std::size_t n);
+    // out[i] = in[0] + ... + in[i - 1] for i < n; with clearIn, in[i] = 0 once read (a count ready for the next
+    // round without a fill).
+    void exclusive(DeviceProgram& program, const cl::Buffer& in, cl::Buffer& out, std::size_t n,
+                   bool clearIn = false);
 
   private:
     struct Level {

@@ -1,8 +1,11 @@
 /* Neighbour search, step 1 of 2: sort the particles by cell.
- * cellKeys (count per cell) -> exclusive scan (cell starts, on the host side)
- * -> scatterToCells (atomics: any order) -> sortWithinCells (by index, so the
- * order is deterministic and the same after a restart) -> gather* (reorder
- * every particle array into the sorted order). */
+ * cellKeys (count per cell) -> exclusive scan (cell starts, on the host side;
+ * it zeroes the counts for the next sort) -> scatterToCells (atomics: any
+ * order) -> sortWithinCells (by index, so the order is deterministic and the
+ * same after a restart; it zeroes the cells' fill counters for the next sort)
+ * -> gather* (reorder every particle array into the sorted order). The
+ * domain's cells outnumber the particles several times, so clearing them in
+ * passes that read them anyway saves two fills of the whole grid a sort. */
 
 __kernel void cellKeys(const int count, __global const REAL* x, __global const REAL* y,
                        __global const REAL* z, const REAL gridX, const REAL gridY, const REAL gridZ,
@@ -24,9 +27,10 @@ __kernel void scatterToCells(const int count, __global const int* key, __global 
 }
 
 __kernel void sortWithinCells(const int cells, __global const int* cellStart, __global const int* id,
-                              __global int* order) {
+                              __global int* order, __global int* cellFill) {
     const int c = get_global_id(0);
     if (c >= cells) return;
+    cellFill[c] = 0; /* scatterToCells is done with it */
     const int begin = cellStart[c], end = cellStart[c + 1];
     for (int a = begin + 1; a < end; ++a) { /* insertion sort: cells hold tens of particles */
         const int moving = order[a];
