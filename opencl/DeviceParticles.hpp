@@ -60,20 +60,25 @@ class DeviceParticles {
         for (std::size_t i = 0; i < count; ++i) s.surface[index[i]] = surface[i];
     }
 
-    // Sorts by cell at the current positions and reorders every array.
+    // Sorts by cell at the current positions and reorders the arrays in one launch (cells.cl's gatherParticles):
+    // all but N_STAR and SURFACE, which a step makes after its last sort and reads only after.
     void sortByCell(DeviceCellList<Real>& cells) {
         const cl_int n = static_cast<cl_int>(count);
         cells.sort(real[X], real[Y], real[Z], integer[INDEX]);
-        for (int a = 0; a < REAL_ARRAYS; ++a) {
-            if (a >= HOME_X && !motion_) continue;
-            program_.run("gatherReal", count, n, cells.order, real[a], next[a]);
-            std::swap(real[a], next[a]);
-        }
-        for (int a = 0; a < INT_ARRAYS; ++a) {
-            if (a == MOTION && !motion_) continue;
-            program_.run("gatherInt", count, n, cells.order, integer[a], nextInt_[a]);
-            std::swap(integer[a], nextInt_[a]);
-        }
+        if (motion_)
+            program_.run("gatherParticles", count, n, cells.order, real[X], real[Y], real[Z], real[U], real[V],
+                         real[W], real[P], integer[TYPE], integer[INDEX], real[HOME_X], real[HOME_Y],
+                         real[HOME_Z], integer[MOTION], next[X], next[Y], next[Z], next[U], next[V], next[W],
+                         next[P], nextInt_[TYPE], nextInt_[INDEX], next[HOME_X], next[HOME_Y], next[HOME_Z],
+                         nextInt_[MOTION]);
+        else
+            program_.run("gatherParticles", count, n, cells.order, real[X], real[Y], real[Z], real[U], real[V],
+                         real[W], real[P], integer[TYPE], integer[INDEX], next[X], next[Y], next[Z], next[U],
+                         next[V], next[W], next[P], nextInt_[TYPE], nextInt_[INDEX]);
+        for (int a = 0; a < REAL_ARRAYS; ++a)
+            if (a != N_STAR && (a < HOME_X || motion_)) std::swap(real[a], next[a]);
+        for (int a = 0; a < INT_ARRAYS; ++a)
+            if (a != SURFACE && (a != MOTION || motion_)) std::swap(integer[a], nextInt_[a]);
     }
 
     // Takes the positions and velocities a stage wrote to `next`.

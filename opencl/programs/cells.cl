@@ -3,7 +3,7 @@
  * it zeroes the counts for the next sort) -> scatterToCells (atomics: any
  * order) -> sortWithinCells (by index, so the order is deterministic and the
  * same after a restart; it zeroes the cells' fill counters for the next sort)
- * -> gather* (reorder every particle array into the sorted order). The
+ * -> gatherParticles (reorder the particle arrays into the sorted order). The
  * domain's cells outnumber the particles several times, so clearing them in
  * passes that read them anyway saves two fills of the whole grid a sort. */
 
@@ -44,6 +44,49 @@ __kernel void sortWithinCells(const int cells, __global const int* cellStart, __
     }
 }
 
+/* Every array that a step carries across a sort, reordered in one launch:
+ * position, velocity, pressure, type and index, and with wall motion the
+ * home positions and motion indices. Not n* and the surface flags: each step
+ * makes them after its last sort (numberDensity) and nothing reads them
+ * before. */
+__kernel void gatherParticles(const int count, __global const int* order, __global const REAL* x,
+                              __global const REAL* y, __global const REAL* z, __global const REAL* u,
+                              __global const REAL* v, __global const REAL* w, __global const REAL* p,
+                              __global const int* type, __global const int* index,
+#ifdef HAS_MOTION
+                              __global const REAL* homeX, __global const REAL* homeY,
+                              __global const REAL* homeZ, __global const int* motion,
+#endif
+                              __global REAL* xTo, __global REAL* yTo, __global REAL* zTo, __global REAL* uTo,
+                              __global REAL* vTo, __global REAL* wTo, __global REAL* pTo, __global int* typeTo,
+                              __global int* indexTo
+#ifdef HAS_MOTION
+                              ,
+                              __global REAL* homeXTo, __global REAL* homeYTo, __global REAL* homeZTo,
+                              __global int* motionTo
+#endif
+) {
+    const int i = get_global_id(0);
+    if (i >= count) return;
+    const int from = order[i];
+    xTo[i] = x[from];
+    yTo[i] = y[from];
+    zTo[i] = z[from];
+    uTo[i] = u[from];
+    vTo[i] = v[from];
+    wTo[i] = w[from];
+    pTo[i] = p[from];
+    typeTo[i] = type[from];
+    indexTo[i] = index[from];
+#ifdef HAS_MOTION
+    homeXTo[i] = homeX[from];
+    homeYTo[i] = homeY[from];
+    homeZTo[i] = homeZ[from];
+    motionTo[i] = motion[from];
+#endif
+}
+
+/* One array reordered (the neighbour test's entry). */
 __kernel void gatherReal(const int count, __global const int* order, __global const REAL* from,
                          __global REAL* to) {
     const int i = get_global_id(0);
