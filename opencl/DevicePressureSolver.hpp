@@ -9,7 +9,8 @@
 // On CPU devices (PARTIAL_PER_ITEM) each reduction and the updates that wait
 // for it are one launch by one work-item: two launches an iteration for CG,
 // four for BiCGSTAB, against five and eight on GPUs. With multigrid each
-// z = M^-1 r is a V-cycle after the update that made r, as on GPUs.
+// z = M^-1 r is a V-cycle after the update that made r, as on GPUs (on CPU
+// devices CG's update splits in two around it: three launches and the cycle).
 
 #include <cmath>
 #include <optional>
@@ -33,7 +34,7 @@ class DevicePressureSolver {
           settings_(settings),
           n_(n),
           groups_(program.partialPerItem ? program.groupsFor(n) * program.workGroup : program.groupsFor(n)),
-          fused_(program.partialPerItem && settings.preconditioner != "multigrid") {
+          fused_(program.partialPerItem) {
         for (cl::Buffer* b :
              {&x_, &b_, &r_, &r0_, &p_, &q_, &s_, &t_, &y_[0], &y_[1], &z_, &inverseDiagonal_})
             *b = program.buffer<Acc>(n);
@@ -130,9 +131,16 @@ class DevicePressureSolver {
     void cgIteration(const Operator& A, cl::Buffer& x) {
         const cl_int n = static_cast<cl_int>(n_);
         multiply(A, p_, q_, p_);
-        if (fused_) {
+        if (fused_ && !multigrid_) {
             program_.run("cgUpdateDirection", 1, n, static_cast<cl_int>(groups_), partial_, scalars_, q_,
                          inverseDiagonal_, x, r_, z_, p_);
+            return;
+        }
+        if (fused_) {
+            program_.run("cgAlphaUpdate", 1, n, static_cast<cl_int>(groups_), partial_, scalars_, p_, q_,
+                         inverseDiagonal_, zScale(), x, r_, z_);
+            multigrid_->apply(A, r_, z_, true);
+            program_.run("cgBetaDirection", 1, n, scalars_, r_, z_, p_);
             return;
         }
         reduce(OP_CG_ALPHA);
@@ -151,17 +159,18 @@ class DevicePressureSolver {
         const cl_int n = static_cast<cl_int>(n_), groups = static_cast<cl_int>(groups_);
         multiply(A, y, q_, r0_);
         if (fused_)
-            program_.run("bicgAlphaHalfStep", 1, n, groups, partial_, scalars_, r_, q_, inverseDiagonal_, s_,
-                         z_);
+            program_.run("bicgAlphaHalfStep", 1, n, groups, partial_, scalars_, r_, q_, inverseDiagonal_,
+                         zScale(), s_, z_);
         else {
             reduce(OP_BICG_ALPHA);
             program_.run("bicgHalfStep", n_, n, scalars_, r_, q_, inverseDiagonal_, zScale(), s_, z_);
-            if (multigrid_) multigrid_->apply(A, s_, z_, true);
         }
+        if (multigrid_) multigrid_->apply(A, s_, z_, true);
         multiply(A, z_, t_, s_);
         if (fused_) {
             program_.run("bicgUpdateDirection", 1, n, groups, partial_, scalars_, y, z_, s_, t_, r0_, q_,
-                         inverseDiagonal_, x, r_, p_, yNext);
+                         inverseDiagonal_, zScale(), x, r_, p_, yNext);
+            if (multigrid_) multigrid_->apply(A, p_, yNext, true);
             return;
         }
         reduce(OP_BICG_OMEGA);

@@ -305,30 +305,31 @@ __kernel void reduceScalars(const int groups, __global const mps_acc* partial, c
     if (get_global_id(0) == 0) reduceSerially(groups, partial, operation, scalars);
 }
 
-/* BiCGSTAB: alpha, then s = r - alpha v, z = M^-1 s. */
+/* BiCGSTAB: alpha, then s = r - alpha v, z = zScale D^-1 s (zScale as cgUpdate's). */
 __kernel void bicgAlphaHalfStep(const int n, const int groups, __global const mps_acc* partial,
                                 __global mps_acc* scalars, __global const mps_acc* r,
                                 __global const mps_acc* v, __global const mps_acc* inverseDiagonal,
-                                __global mps_acc* s, __global mps_acc* z) {
+                                const mps_acc zScale, __global mps_acc* s, __global mps_acc* z) {
     if (get_global_id(0) != 0) return;
     reduceSerially(groups, partial, OP_BICG_ALPHA, scalars);
     const mps_acc alpha = scalars[S_ALPHA];
     for (int i = 0; i < n; ++i) {
         const mps_acc si = r[i] - alpha * v[i];
         s[i] = si;
-        z[i] = inverseDiagonal[i] * si;
+        z[i] = zScale * inverseDiagonal[i] * si;
     }
 }
 
 /* BiCGSTAB: omega; x += alpha y + omega z, r = s - omega t; rho and beta from
- * r0.r and r.r; then the next direction p = r + beta (p - omega v), y' = M^-1 p. */
+ * r0.r and r.r; then the next direction p = r + beta (p - omega v),
+ * y' = zScale D^-1 p (zScale as cgUpdate's). */
 __kernel void bicgUpdateDirection(const int n, const int groups, __global const mps_acc* partial,
                                   __global mps_acc* scalars, __global const mps_acc* y,
                                   __global const mps_acc* z, __global const mps_acc* s,
                                   __global const mps_acc* t, __global const mps_acc* r0,
                                   __global const mps_acc* v, __global const mps_acc* inverseDiagonal,
-                                  __global mps_acc* x, __global mps_acc* r, __global mps_acc* p,
-                                  __global mps_acc* yNext) {
+                                  const mps_acc zScale, __global mps_acc* x, __global mps_acc* r,
+                                  __global mps_acc* p, __global mps_acc* yNext) {
     if (get_global_id(0) != 0) return;
     reduceSerially(groups, partial, OP_BICG_OMEGA, scalars);
     const mps_acc alpha = scalars[S_ALPHA], omega = scalars[S_OMEGA];
@@ -346,8 +347,40 @@ __kernel void bicgUpdateDirection(const int n, const int groups, __global const 
     for (int i = 0; i < n; ++i) {
         const mps_acc pi = r[i] + beta * (p[i] - omega * v[i]);
         p[i] = pi;
-        yNext[i] = inverseDiagonal[i] * pi;
+        yNext[i] = zScale * inverseDiagonal[i] * pi;
     }
+}
+
+/* CG with multigrid, the two halves of cgUpdateDirection around the cycle:
+ * alpha; x += alpha p, r -= alpha q, z = omega D^-1 r (the cycle's first
+ * sweep, which it takes from z) ... */
+__kernel void cgAlphaUpdate(const int n, const int groups, __global const mps_acc* partial,
+                            __global mps_acc* scalars, __global const mps_acc* p, __global const mps_acc* q,
+                            __global const mps_acc* inverseDiagonal, const mps_acc omega, __global mps_acc* x,
+                            __global mps_acc* r, __global mps_acc* z) {
+    if (get_global_id(0) != 0) return;
+    reduceSerially(groups, partial, OP_CG_ALPHA, scalars);
+    const mps_acc alpha = scalars[S_ALPHA];
+    for (int i = 0; i < n; ++i) {
+        x[i] += alpha * p[i];
+        const mps_acc ri = r[i] - alpha * q[i];
+        r[i] = ri;
+        z[i] = omega * inverseDiagonal[i] * ri;
+    }
+}
+
+/* ... then, with z = M^-1 r from the cycle, beta from r.z, and p = z + beta p. */
+__kernel void cgBetaDirection(const int n, __global mps_acc* scalars, __global const mps_acc* r,
+                              __global const mps_acc* z, __global mps_acc* p) {
+    if (get_global_id(0) != 0) return;
+    mps_acc rz[4] = {0, 0, 0, 0}, rr[4] = {0, 0, 0, 0};
+    for (int i = 0; i < n; ++i) {
+        rz[i & 3] += r[i] * z[i];
+        rr[i & 3] += r[i] * r[i];
+    }
+    updateScalars((rz[0] + rz[1]) + (rz[2] + rz[3]), (rr[0] + rr[1]) + (rr[2] + rr[3]), OP_CG_BETA, scalars);
+    const mps_acc beta = scalars[S_BETA];
+    for (int i = 0; i < n; ++i) p[i] = z[i] + beta * p[i];
 }
 
 /* CG: alpha; x += alpha p, r -= alpha q, z = M^-1 r; beta from r.z; p = z + beta p. */
