@@ -57,7 +57,7 @@ MPS_INLINE bool mps_gradient_is_corrected(int scheme) { return scheme == MPS_GRA
 /* The pressure the neighbours' pressures are taken against: -p_i
  * (symmetric), p_i (corrected), or p_i to be lowered to p_min,i by
  * mps_lower_reference for every fluid or wall neighbour within the gradient
- * radius (minimum). */
+ * radius (minimum), in the same walk as the sums (mps_gradient_sums). */
 MPS_INLINE mps_real mps_gradient_reference(int scheme, mps_real pi) {
     return scheme == MPS_GRADIENT_SYMMETRIC ? -pi : pi;
 }
@@ -66,8 +66,9 @@ MPS_INLINE void mps_lower_reference(mps_real* reference, mps_real pj) {
     if (pj < *reference) *reference = pj;
 }
 
-/* The pair term of a fluid or wall neighbour within the gradient radius re:
- * r2 = r_ij^2, (dx, dy, dz) = r_j - r_i. */
+/* The pair term of a fluid or wall neighbour within the gradient radius re,
+ * against a reference known before the walk (SurfacePressure.h): r2 = r_ij^2,
+ * (dx, dy, dz) = r_j - r_i. */
 MPS_INLINE void mps_gradient_add(mps_acc sum[3], int kernelType, mps_real re, mps_real r2, mps_real dx,
                                  mps_real dy, mps_real dz, mps_real pj, mps_real reference) {
     if (r2 <= 0) return;
@@ -75,6 +76,33 @@ MPS_INLINE void mps_gradient_add(mps_acc sum[3], int kernelType, mps_real re, mp
     sum[0] += f * dx;
     sum[1] += f * dy;
     sum[2] += f * dz;
+}
+
+/* The correction's sums over the same neighbours, of p_j f_ij and of f_ij
+ * with f_ij = r_ij / r_ij^2 W: sum_j (p_j - p_ref) f_ij is their difference
+ * p - p_ref one (mps_gradient_difference), taken after the walk, when the
+ * minimum's p_min is known, so one walk over the neighbours serves every
+ * scheme. The products and sums are in mps_acc, so that the difference keeps
+ * the digits of the pairwise form where REAL is single. */
+typedef struct {
+    mps_acc p[3], one[3];
+} mps_gradient_sums;
+
+MPS_INLINE void mps_gradient_sums_add(mps_gradient_sums* s, int kernelType, mps_real re, mps_real r2,
+                                      mps_real dx, mps_real dy, mps_real dz, mps_real pj) {
+    if (r2 <= 0) return;
+    const mps_acc f = (mps_acc)(mps_weight(kernelType, sqrt(r2), re) / r2), pf = (mps_acc)pj * f;
+    s->p[0] += pf * dx;
+    s->p[1] += pf * dy;
+    s->p[2] += pf * dz;
+    s->one[0] += f * dx;
+    s->one[1] += f * dy;
+    s->one[2] += f * dz;
+}
+
+/* sum_j (p_j - reference) f_ij from the sums. */
+MPS_INLINE void mps_gradient_difference(const mps_gradient_sums* s, mps_real reference, mps_acc sum[3]) {
+    for (int a = 0; a < 3; ++a) sum[a] = s->p[a] - (mps_acc)reference * s->one[a];
 }
 
 /* The corrective matrix's pair term, the same neighbours as mps_gradient_add:

@@ -10,29 +10,25 @@ namespace {
 
 // sum_j (p_j - p_ref) r_ij / r_ij^2 W(r_ij) over the neighbours within the gradient radius that the
 // gradient takes (fluid, and walls off the surface), and the corrective matrix's sum over them where the
-// scheme is corrected.
+// scheme is corrected: one walk, p_ref (the minimum's p_min) taken at its end (mps_gradient_sums).
 void gradientSum(const MpsModel& m, const NeighbourList& neighbours, const Particles& s, std::size_t i,
                  double sum[3], double correction[6]) {
     const int kernel = static_cast<int>(m.kernel), scheme = static_cast<int>(m.gradient);
     const double re = m.reGradient, re2 = re * re;
     double reference = mps_gradient_reference(scheme, s.p[i]);
-    if (mps_gradient_uses_minimum(scheme))
-        for (const std::uint32_t* j = neighbours.begin(i); j != neighbours.end(i); ++j) {
-            if (!mps_gradient_takes(s.type[*j], s.surface[*j])) continue;
-            const double dx = s.x[*j] - s.x[i], dy = s.y[*j] - s.y[i], dz = s.z[*j] - s.z[i];
-            if (dx * dx + dy * dy + dz * dz < re2) mps_lower_reference(&reference, s.p[*j]);
-        }
-    sum[0] = sum[1] = sum[2] = 0;
+    const bool minimum = mps_gradient_uses_minimum(scheme), corrected = mps_gradient_is_corrected(scheme);
+    mps_gradient_sums sums = {{0, 0, 0}, {0, 0, 0}};
     for (int c = 0; c < 6; ++c) correction[c] = 0;
-    const bool corrected = mps_gradient_is_corrected(scheme);
     for (const std::uint32_t* j = neighbours.begin(i); j != neighbours.end(i); ++j) {
         if (!mps_gradient_takes(s.type[*j], s.surface[*j])) continue;
         const double dx = s.x[*j] - s.x[i], dy = s.y[*j] - s.y[i], dz = s.z[*j] - s.z[i];
         const double r2 = dx * dx + dy * dy + dz * dz;
         if (r2 >= re2) continue;
-        mps_gradient_add(sum, kernel, re, r2, dx, dy, dz, s.p[*j], reference);
+        if (minimum) mps_lower_reference(&reference, s.p[*j]);
+        mps_gradient_sums_add(&sums, kernel, re, r2, dx, dy, dz, s.p[*j]);
         if (corrected) mps_correction_add(correction, kernel, re, r2, dx, dy, dz);
     }
+    mps_gradient_difference(&sums, reference, sum);
 }
 
 }  // namespace

@@ -234,23 +234,20 @@ __kernel void correctByPressure(const int count, __global const REAL* x, __globa
     if (type[i] == MPS_FLUID) {
         const REAL re2 = reGradient * reGradient;
         REAL reference = mps_gradient_reference(PRESSURE_GRADIENT, p[i]);
-        if (mps_gradient_uses_minimum(PRESSURE_GRADIENT)) {
-            FOR_EACH_NEIGHBOUR(xi, yi, zi, j)
-                if (j == i || !mps_gradient_takes(type[j], surface[j])) continue;
-                const REAL dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
-                if (dx * dx + dy * dy + dz * dz < re2) mps_lower_reference(&reference, p[j]);
-            END_EACH_NEIGHBOUR
-        }
-        mps_acc sum[3] = {0, 0, 0}, correction[6] = {0, 0, 0, 0, 0, 0};
+        mps_gradient_sums sums = {{0, 0, 0}, {0, 0, 0}}; /* one walk: p_min is taken at its end */
+        mps_acc correction[6] = {0, 0, 0, 0, 0, 0};
         FOR_EACH_NEIGHBOUR(xi, yi, zi, j)
             if (j == i || !mps_gradient_takes(type[j], surface[j])) continue;
             const REAL dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
             const REAL r2 = dx * dx + dy * dy + dz * dz;
             if (r2 >= re2) continue;
-            mps_gradient_add(sum, KERNEL, reGradient, r2, dx, dy, dz, p[j], reference);
+            if (mps_gradient_uses_minimum(PRESSURE_GRADIENT)) mps_lower_reference(&reference, p[j]);
+            mps_gradient_sums_add(&sums, KERNEL, reGradient, r2, dx, dy, dz, p[j]);
             if (mps_gradient_is_corrected(PRESSURE_GRADIENT))
                 mps_correction_add(correction, KERNEL, reGradient, r2, dx, dy, dz);
         END_EACH_NEIGHBOUR
+        mps_acc sum[3];
+        mps_gradient_difference(&sums, reference, sum);
         REAL gradient[3];
         mps_pressure_gradient(PRESSURE_GRADIENT, DIM, gradientScale, sum, correction, gradient);
         mps_change_velocity(&xi, &ui, dt, mps_velocity_correction(dt, rho, gradient[0]));
