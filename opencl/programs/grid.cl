@@ -39,25 +39,29 @@ MPS_INLINE int cellKey(const REAL x, const REAL y, const REAL z, const REAL grid
 /* clang-format off: the loop macros are laid out by hand */
 #if DIM == 3
 #define COLUMN_START_(ix, iy) (((ix)*ny + (iy)) * nz)
-#define FOR_EACH_COLUMN_(cx, cy, cz, first, last)                                             \
-    for (int ix_ = max(cx - CELL_REACH, 0); ix_ <= min(cx + CELL_REACH, nx - 1); ++ix_)       \
-        for (int iy_ = max(cy - CELL_REACH, 0); iy_ <= min(cy + CELL_REACH, ny - 1); ++iy_) { \
-            const int first = COLUMN_START_(ix_, iy_) + max(cz - CELL_REACH, 0);              \
-            const int last = COLUMN_START_(ix_, iy_) + min(cz + CELL_REACH, nz - 1);
+#define FOR_EACH_COLUMN_(cx, cy, cz, reach, first, last)                            \
+    for (int ix_ = max(cx - (reach), 0); ix_ <= min(cx + (reach), nx - 1); ++ix_)       \
+        for (int iy_ = max(cy - (reach), 0); iy_ <= min(cy + (reach), ny - 1); ++iy_) { \
+            const int first = COLUMN_START_(ix_, iy_) + max(cz - (reach), 0);           \
+            const int last = COLUMN_START_(ix_, iy_) + min(cz + (reach), nz - 1);
 #define END_EACH_COLUMN_ }
 #else
-#define FOR_EACH_COLUMN_(cx, cy, cz, first, last)                                         \
-    for (int ix_ = max(cx - CELL_REACH, 0); ix_ <= min(cx + CELL_REACH, nx - 1); ++ix_) { \
-        const int first = ix_ * ny + max(cy - CELL_REACH, 0);                             \
-        const int last = ix_ * ny + min(cy + CELL_REACH, ny - 1);
+#define FOR_EACH_COLUMN_(cx, cy, cz, reach, first, last)                        \
+    for (int ix_ = max(cx - (reach), 0); ix_ <= min(cx + (reach), nx - 1); ++ix_) { \
+        const int first = ix_ * ny + max(cy - (reach), 0);                          \
+        const int last = ix_ * ny + min(cy + (reach), ny - 1);
 #define END_EACH_COLUMN_ }
 #endif
-#define FOR_EACH_NEIGHBOUR(px, py, pz, j)                        \
+#define FOR_EACH_NEIGHBOUR(px, py, pz, j) FOR_EACH_NEIGHBOUR_WITHIN(px, py, pz, CELL_REACH, j)
+/* The same over the cells within `reach` (at most CELL_REACH) of the cell of
+ * (px, py, pz): for a radius smaller than the largest, reach =
+ * cellsWithin(radius, cellSize). */
+#define FOR_EACH_NEIGHBOUR_WITHIN(px, py, pz, reach, j)          \
     {                                                            \
         const int cx_ = cellCoordinate(px, gridX, cellSize, nx); \
         const int cy_ = cellCoordinate(py, gridY, cellSize, ny); \
         const int cz_ = cellCoordinate(pz, gridZ, cellSize, nz); \
-        FOR_EACH_COLUMN_(cx_, cy_, cz_, first_, last_)           \
+        FOR_EACH_COLUMN_(cx_, cy_, cz_, reach, first_, last_)    \
         const int end_ = cellStart[last_ + 1];                   \
         for (int j = cellStart[first_]; j < end_; ++j) {
 #define END_EACH_NEIGHBOUR \
@@ -65,3 +69,11 @@ MPS_INLINE int cellKey(const REAL x, const REAL y, const REAL z, const REAL grid
     END_EACH_COLUMN_       \
     }
 /* clang-format on */
+
+/* The cells each way that hold every particle within `radius` of a particle
+ * in the middle cell: two particles less than k cells wide apart lie at most
+ * k cells apart, and the grid's cells take the largest radius in CELL_REACH
+ * (rounding up only ever looks at more cells). */
+MPS_INLINE int cellsWithin(const REAL radius, const REAL cellSize) {
+    return clamp((int)ceil(radius / cellSize), 1, CELL_REACH);
+}

@@ -71,7 +71,8 @@ __kernel void collide(const int count, __global const REAL* x, __global const RE
     REAL change[3] = {0, 0, 0};
     if (type[i] == MPS_FLUID) {
         const REAL xi = x[i], yi = y[i], zi = z[i], d2 = distance * distance;
-        FOR_EACH_NEIGHBOUR(xi, yi, zi, j)
+        const int reach = cellsWithin(distance, cellSize); /* the few cells a collision needs */
+        FOR_EACH_NEIGHBOUR_WITHIN(xi, yi, zi, reach, j)
             if (j == i) continue;
             const REAL ex = x[j] - xi, ey = y[j] - yi, ez = z[j] - zi;
             const REAL r2 = ex * ex + ey * ey + ez * ez;
