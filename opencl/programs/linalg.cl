@@ -8,7 +8,7 @@
  * of 1e-8 on the system as stored.
  *
  * Two layouts of the same algorithms. GPUs: a work-item per row (ROW_LANES
- * per row in the product), tree sums per work-group, a launch per vector
+ * per row in the product and the residual), tree sums per work-group, a launch per vector
  * update and per reduction. CPU devices (PARTIAL_PER_ITEM), which run a
  * work-group as a loop over its work-items with one more pass after every
  * barrier: no barriers, a partial sum per work-item, and each reduction in
@@ -65,34 +65,72 @@ __kernel void jacobiInverse(const int n, __global const int* diagonalAt, __globa
     if (i < n) inverseDiagonal[i] = precondition ? 1 / (mps_acc)value[diagonalAt[i]] : 1;
 }
 
-/* r = b - A x; partials r.r and b.b. */
+#ifndef ROW_LANES
+#define ROW_LANES 1
+#endif
+#if ROW_LANES > 1
+/* (A x)_i of the row i = first + lid / ROW_LANES of a block of the
+ * work-group's rows, ROW_LANES work-items to a row (on GPUs enough that a
+ * row's entries are read in coalesced runs) adding their parts in local
+ * memory: the sum is the row's in its first lane. Every work-item of the
+ * group calls it for the same block. */
+MPS_INLINE mps_acc laneRowTimes(const int i, const int n, __global const int* rowStart,
+                                __global const int* column, __global const REAL* value,
+                                __global const mps_acc* x, __local mps_acc* sa) {
+    const int lid = get_local_id(0), lane = lid % ROW_LANES;
+    mps_acc sum = 0;
+    if (i < n)
+        for (int e = rowStart[i] + lane; e < rowStart[i + 1]; e += ROW_LANES) sum += value[e] * x[column[e]];
+    sa[lid] = sum;
+    barrier(CLK_LOCAL_MEM_FENCE);
+    for (int stride = ROW_LANES / 2; stride > 0; stride >>= 1) {
+        if (lane < stride) sa[lid] += sa[lid + stride];
+        barrier(CLK_LOCAL_MEM_FENCE);
+    }
+    const mps_acc row = sa[lid];
+    barrier(CLK_LOCAL_MEM_FENCE);
+    return row;
+}
+#endif
+
+/* r = b - A x; partials r.r and b.b. The rows as multiply takes them. */
 __kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1))) void residual(
     const int n, __global const int* rowStart, __global const int* column, __global const REAL* value,
     __global const mps_acc* x, __global const mps_acc* b, __global mps_acc* r, __global mps_acc* partial) {
     __local mps_acc sa[WORK_GROUP], sb[WORK_GROUP];
-    const int i = get_global_id(0);
     mps_acc rr = 0, bb = 0;
+#if ROW_LANES == 1
+    const int i = get_global_id(0);
     if (i < n) {
         const mps_acc ri = b[i] - rowTimes(i, rowStart, column, value, x);
         r[i] = ri;
         rr = ri * ri;
         bb = b[i] * b[i];
     }
+#else
+    const int lid = get_local_id(0);
+    for (int first = get_group_id(0) * WORK_GROUP; first < (get_group_id(0) + 1) * WORK_GROUP;
+         first += WORK_GROUP / ROW_LANES) {
+        const int i = first + lid / ROW_LANES;
+        const mps_acc row = laneRowTimes(i, n, rowStart, column, value, x, sa);
+        if (lid % ROW_LANES == 0 && i < n) {
+            const mps_acc ri = b[i] - row;
+            r[i] = ri;
+            rr += ri * ri;
+            bb += b[i] * b[i];
+        }
+    }
+#endif
     groupSums(rr, bb, sa, sb, partial);
 }
 
 /* y = A x; partials a.y and y.y. Work-group g multiplies rows
  * [g WORK_GROUP, (g + 1) WORK_GROUP), ROW_LANES work-items to a row (1 on
- * CPUs; on GPUs enough that a row's entries are read in coalesced runs),
- * adding their parts in local memory. */
-#ifndef ROW_LANES
-#define ROW_LANES 1
-#endif
+ * CPUs; on GPUs laneRowTimes). */
 __kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1))) void multiply(
     const int n, __global const int* rowStart, __global const int* column, __global const REAL* value,
     __global const mps_acc* x, __global mps_acc* y, __global const mps_acc* a, __global mps_acc* partial) {
     __local mps_acc sa[WORK_GROUP], sb[WORK_GROUP];
-    const int lid = get_local_id(0);
     mps_acc ay = 0, yy = 0;
 #if ROW_LANES == 1
     const int i = get_global_id(0);
@@ -103,27 +141,16 @@ __kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1))) void multiply(
         yy = yi * yi;
     }
 #else
-    const int lane = lid % ROW_LANES;
+    const int lid = get_local_id(0);
     for (int first = get_group_id(0) * WORK_GROUP; first < (get_group_id(0) + 1) * WORK_GROUP;
          first += WORK_GROUP / ROW_LANES) {
         const int i = first + lid / ROW_LANES;
-        mps_acc sum = 0;
-        if (i < n)
-            for (int e = rowStart[i] + lane; e < rowStart[i + 1]; e += ROW_LANES)
-                sum += value[e] * x[column[e]];
-        sa[lid] = sum;
-        barrier(CLK_LOCAL_MEM_FENCE);
-        for (int stride = ROW_LANES / 2; stride > 0; stride >>= 1) {
-            if (lane < stride) sa[lid] += sa[lid + stride];
-            barrier(CLK_LOCAL_MEM_FENCE);
-        }
-        if (lane == 0 && i < n) {
-            const mps_acc yi = sa[lid];
+        const mps_acc yi = laneRowTimes(i, n, rowStart, column, value, x, sa);
+        if (lid % ROW_LANES == 0 && i < n) {
             y[i] = yi;
             ay += a[i] * yi;
             yy += yi * yi;
         }
-        barrier(CLK_LOCAL_MEM_FENCE);
     }
 #endif
     groupSums(ay, yy, sa, sb, partial);
