@@ -59,6 +59,20 @@ __kernel void multigridPackCells(const int count, __global const int* rowCell, c
     packed[i] = rowCell[i] >= 0 ? (cx << 20) | (cy << 10) | cz : -1;
 }
 
+/* sums[k] += v. On GPUs (ROW_LANES > 1) every slot takes v or 0, in an unrolled loop: with a slot chosen at run
+ * time the sums would sit in spilled local memory, and the set-up took 6.2 ms of the seed tank's step on an H100
+ * that way; the extra additions cost far less. */
+#if ROW_LANES > 1
+#define MG_ADD_AT_(sums, k, v)                                                 \
+    {                                                                          \
+        const int k_ = (k);                                                    \
+        const mps_acc v_ = (v);                                                \
+        _Pragma("unroll") for (int s_ = 0; s_ < STENCIL_; ++s_) sums[s_] += s_ == k_ ? v_ : 0; \
+    }
+#else
+#define MG_ADD_AT_(sums, k, v) sums[k] += (v)
+#endif
+
 /* Adds the entries of row i (its packed cell a) to sums, each at the offset of its column's cell from a. A cell
  * is wider than the Laplacian radius, so offsets lie in {-1, 0, 1}^DIM (clamping particles outside the box into
  * its edge cells keeps them there); one farther apart is left out, as on the cpu. */
@@ -70,7 +84,7 @@ MPS_INLINE void mgAddRow(const int i, const int a, __global const int* rowStart,
         const int dx = (b >> 20) - (a >> 20), dy = ((b >> 10) & 1023) - ((a >> 10) & 1023),
                   dz = (b & 1023) - (a & 1023);
         if (abs(dx) > 1 || abs(dy) > 1 || abs(dz) > 1) continue;
-        sums[mps_stencil_entry(dx, dy, dz, DIM)] += value[e];
+        MG_ADD_AT_(sums, mps_stencil_entry(dx, dy, dz, DIM), value[e]);
     }
 }
 
