@@ -173,6 +173,51 @@ TEST(MpsOperators, CorrectedGradientAtTheContactLineSkipsTheDryWall) {
     EXPECT_LT(g[0], -0.05 * rhoG);
 }
 
+// The gradient takes p_min in the same walk as its sums (formulas/PressureGradient.h, mps_gradient_sums): on a
+// disordered set with a field that is not linear it is still Koshizuka & Oka's D/n0 sum (p_j - p_min) r_ij/r^2 W,
+// written here pair by pair with p_min found first.
+TEST(MpsOperators, MinimumGradientInOneWalkIsThePairwiseSumAgainstPMin) {
+    for (int dims : {2, 3}) {
+        Block b(dims, dims == 3 ? 9 : 15, 0.01);
+        std::mt19937 random(11);
+        std::uniform_real_distribution<double> shake(-0.3 * b.l0, 0.3 * b.l0), noise(-200, 200);
+        for (std::size_t i = 0; i < b.p.size(); ++i) {
+            b.p.x[i] += shake(random);
+            b.p.y[i] += shake(random);
+            if (dims == 3) b.p.z[i] += shake(random);
+        }
+        b.search();
+        for (std::size_t i = 0; i < b.p.size(); ++i) b.p.p[i] = 3000 - 9810 * b.p.y[i] + noise(random);
+        const MpsModel& m = b.k.model;
+        double worst = 0, largest = 0;
+        for (std::size_t i = 0; i < b.p.size(); ++i) {
+            double pMin = b.p.p[i];
+            for (const std::uint32_t* j = b.list.begin(i); j != b.list.end(i); ++j) {
+                const double r = std::sqrt(std::pow(b.p.x[*j] - b.p.x[i], 2) + std::pow(b.p.y[*j] - b.p.y[i], 2) +
+                                           std::pow(b.p.z[*j] - b.p.z[i], 2));
+                if (r < m.reGradient) pMin = std::min(pMin, b.p.p[*j]);
+            }
+            double want[3] = {0, 0, 0};
+            for (const std::uint32_t* j = b.list.begin(i); j != b.list.end(i); ++j) {
+                const double d[3] = {b.p.x[*j] - b.p.x[i], b.p.y[*j] - b.p.y[i], b.p.z[*j] - b.p.z[i]};
+                const double r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+                if (r2 >= m.reGradient * m.reGradient || r2 <= 0) continue;
+                const double f = (b.p.p[*j] - pMin) / r2 * kernelWeight(m.kernel, std::sqrt(r2), m.reGradient);
+                for (int c = 0; c < 3; ++c) want[c] += dims / m.n0Gradient * f * d[c];
+            }
+            double g[3];
+            pressureGradient(b.k, b.list, b.p, i, g);
+            for (int c = 0; c < 3; ++c) {
+                worst = std::max(worst, std::abs(g[c] - want[c]));
+                largest = std::max(largest, std::abs(want[c]));
+            }
+        }
+        // Rounding only: sums of ~30 terms of size p / l0 = 3e5 against gradients of ~1e4 to 1e5 Pa/m.
+        EXPECT_LT(worst, 1e-6) << dims << "D";
+        EXPECT_GT(largest, 1e4) << dims << "D";
+    }
+}
+
 TEST(MpsOperators, GradientNearAnEdgeIsNotExact) {
     Block b(2, 15, 0.01);
     for (std::size_t i = 0; i < b.p.size(); ++i) b.p.p[i] = 100 * b.p.x[i];
