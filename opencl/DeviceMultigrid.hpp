@@ -72,6 +72,7 @@ class DeviceMultigrid {
         }
         stencils_ = program.buffer<Acc>(total * stencil_);
         for (cl::Buffer* b : {&inverseDiagonals_, &r_, &e_, &t_}) *b = program.buffer<Acc>(total);
+        occupied_ = program.buffer<cl_int>(total);
         table_ = program.buffer<cl_int>(table.size());
         program.write(table_, table);
         const std::size_t cells1 = levels_.front().count();
@@ -113,12 +114,12 @@ class DeviceMultigrid {
         program_.run("multigridRowStencils", n_, count(), A.csr.rowStart, A.csr.column, A.csr.value, packed_,
                      rowStencil_);
         program_.run("multigridFirstStencils", first.count(), cells1, count(), cellStart_, order_, rowStencil_,
-                     stencils_, inverseDiagonals_);
+                     stencils_, inverseDiagonals_, occupied_);
         for (std::size_t l = 1; l < levels_.size(); ++l) {
             const Level &fine = levels_[l - 1], &coarse = levels_[l];
             program_.run("multigridCoarsen", coarse.count(), coarse.size(), fine.cells[0], fine.cells[1],
                          fine.cells[2], fine.offset, coarse.cells[1], coarse.cells[2], coarse.offset, stencils_,
-                         inverseDiagonals_);
+                         inverseDiagonals_, occupied_);
         }
     }
 
@@ -178,7 +179,7 @@ class DeviceMultigrid {
             program_.run("multigridCellCycle", program_.workGroup, static_cast<cl_int>(l),
                          static_cast<cl_int>(levels_.size()), table_, static_cast<Acc>(settings_.omega),
                          static_cast<Acc>(settings_.coarseCorrection), static_cast<cl_int>(settings_.sweeps),
-                         stencils_, inverseDiagonals_, r_, e_, t_);
+                         stencils_, occupied_, inverseDiagonals_, r_, e_, t_);
             return;
         }
         program_.run("multigridJacobiStart", L.count(), L.size(), L.offset, static_cast<Acc>(settings_.omega),
@@ -204,7 +205,7 @@ class DeviceMultigrid {
     int stencil_;
     std::vector<Level> levels_;  // level 1 first
     DeviceScan scan_;
-    cl::Buffer stencils_, inverseDiagonals_, r_, e_, t_, table_;  // the levels' cells, packed
+    cl::Buffer stencils_, inverseDiagonals_, occupied_, r_, e_, t_, table_;  // the levels' cells, packed
     cl::Buffer rowStencil_, rowResidual_, partial_, key_, order_, identity_, perCell_, cellStart_, fill_, packed_;
     cl::Buffer inverseDiagonal_, rowCell_;  // of the matrix set up
 };

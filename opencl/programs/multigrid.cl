@@ -101,9 +101,16 @@ __kernel void multigridRowStencils(const int count, __global const int* rowStart
     for (int k = 0; k < STENCIL_; ++k) rowStencil[k * count + i] = sums[k];
 }
 
+/* Writes cell c's stencil, its inverse diagonal, and whether any entry is not 0: the cycle passes over a cell
+ * without rows (every entry 0: its e stays 0 and its residual is its r) without its stencil. */
 MPS_INLINE void mgWriteStencil(const int c, const mps_acc* sums, __global mps_acc* stencil,
-                               __global mps_acc* inverseDiagonal) {
-    for (int k = 0; k < STENCIL_; ++k) stencil[c * STENCIL_ + k] = sums[k];
+                               __global mps_acc* inverseDiagonal, __global int* occupied) {
+    int any = 0;
+    for (int k = 0; k < STENCIL_; ++k) {
+        stencil[c * STENCIL_ + k] = sums[k];
+        any |= sums[k] != 0;
+    }
+    occupied[c] = any;
     const mps_acc d = sums[mps_stencil_entry(0, 0, 0, DIM)];
     inverseDiagonal[c] = d > 0 ? 1 / d : 0; /* 0: a cell without rows of the equation */
 }
@@ -111,14 +118,15 @@ MPS_INLINE void mgWriteStencil(const int c, const mps_acc* sums, __global mps_ac
 /* Level 1's operator: each cell's rows' stencils summed, its rows at [cellStart[c], cellStart[c + 1]) of order. */
 __kernel void multigridFirstStencils(const int cells, const int count, __global const int* cellStart,
                                      __global const int* order, __global const mps_acc* rowStencil,
-                                     __global mps_acc* stencil, __global mps_acc* inverseDiagonal) {
+                                     __global mps_acc* stencil, __global mps_acc* inverseDiagonal,
+                                     __global int* occupied) {
     const int c = get_global_id(0);
     if (c >= cells) return;
     mps_acc sums[STENCIL_];
     for (int k = 0; k < STENCIL_; ++k) sums[k] = 0;
     for (int m = cellStart[c]; m < cellStart[c + 1]; ++m)
         for (int k = 0; k < STENCIL_; ++k) sums[k] += rowStencil[k * count + order[m]];
-    mgWriteStencil(c, sums, stencil, inverseDiagonal);
+    mgWriteStencil(c, sums, stencil, inverseDiagonal, occupied);
 }
 
 /* Sum over the stencil of cell (cx, cy, cz) of a level nx x ny x nz: for (k, j) the entry and the neighbour's
@@ -145,7 +153,7 @@ __kernel void multigridFirstStencils(const int cells, const int count, __global 
  * the halved cells of its two ends. */
 MPS_INLINE void mgCoarsenCell(const int c, const int fx, const int fy, const int fz, const int cy, const int cz,
                               __global const mps_acc* fine, __global mps_acc* stencil,
-                              __global mps_acc* inverseDiagonal) {
+                              __global mps_acc* inverseDiagonal, __global int* occupied) {
     int x, y, z;
     mps_cell_coordinates(c, cy, cz, &x, &y, &z);
     mps_acc sums[STENCIL_];
@@ -163,16 +171,16 @@ MPS_INLINE void mgCoarsenCell(const int c, const int fx, const int fy, const int
                                            mps_coarse_offset(iz, oz), DIM)] += a;
                 }
             }
-    mgWriteStencil(c, sums, stencil, inverseDiagonal);
+    mgWriteStencil(c, sums, stencil, inverseDiagonal, occupied);
 }
 
 __kernel void multigridCoarsen(const int cells, const int fx, const int fy, const int fz, const int fineOffset,
                                const int cy, const int cz, const int offset, __global mps_acc* stencils,
-                               __global mps_acc* inverseDiagonal) {
+                               __global mps_acc* inverseDiagonal, __global int* occupied) {
     const int c = get_global_id(0);
     if (c < cells)
         mgCoarsenCell(c, fx, fy, fz, cy, cz, stencils + STENCIL_ * fineOffset, stencils + STENCIL_ * offset,
-                      inverseDiagonal + offset);
+                      inverseDiagonal + offset, occupied + offset);
 }
 
 /* z = omega D^-1 r: a Jacobi sweep from zero (from `offset` of each vector). */
@@ -191,30 +199,58 @@ __kernel void multigridJacobiAdd(const int n, const int offset, const mps_acc om
     if (i < n + offset) z[i] += omega * inverseDiagonal[i] * t[i];
 }
 
-/* b - A x at cell c of a level (the level's own arrays). */
-MPS_INLINE mps_acc mgCellResidual(const int c, const int nx, const int ny, const int nz,
-                                  __global const mps_acc* stencil, __global const mps_acc* x,
-                                  __global const mps_acc* b) {
-    int cx, cy, cz;
-    mps_cell_coordinates(c, ny, nz, &cx, &cy, &cz);
+/* Whether all of the 3^DIM neighbours of cell (cx, cy, cz) lie in its level of nx x ny x nz cells. */
+MPS_INLINE bool mgInterior(const int cx, const int cy, const int cz, const int nx, const int ny, const int nz) {
+    return cx > 0 && cx < nx - 1 && cy > 0 && cy < ny - 1 && (DIM == 2 || (cz > 0 && cz < nz - 1));
+}
+
+/* b - A x at cell c, at (cx, cy, cz), of a level (the level's own arrays). */
+MPS_INLINE mps_acc mgCellResidualAt(const int c, const int cx, const int cy, const int cz, const int nx,
+                                    const int ny, const int nz, __global const mps_acc* stencil,
+                                    __global const mps_acc* x, __global const mps_acc* b) {
     __global const mps_acc* row = stencil + c * STENCIL_;
     mps_acc ax = 0;
+    if (mgInterior(cx, cy, cz, nx, ny, nz)) {
+        /* no neighbour outside the level: the same sum, in the same order, without the checks */
+        int k = 0;
+        for (int ox = -1; ox <= 1; ++ox)
+            for (int oy = -1; oy <= 1; ++oy)
+#if DIM == 3
+                for (int oz = -1; oz <= 1; ++oz, ++k) ax += row[k] * x[c + (ox * ny + oy) * nz + oz];
+#else
+                ax += row[k++] * x[c + ox * ny + oy];
+#endif
+        return b[c] - ax;
+    }
     FOR_EACH_STENCIL_ENTRY_(cx, cy, cz, nx, ny, nz, k, j)
         ax += row[k] * x[j];
     END_EACH_STENCIL_ENTRY_
     return b[c] - ax;
 }
 
-/* The residual of the level below at coarse cell c: its children's summed. */
-MPS_INLINE mps_acc mgChildrenSum(const int c, const int fx, const int fy, const int fz, const int cy,
-                                 const int cz, __global const mps_acc* t) {
-    int x, y, z;
-    mps_cell_coordinates(c, cy, cz, &x, &y, &z);
+MPS_INLINE mps_acc mgCellResidual(const int c, const int nx, const int ny, const int nz,
+                                  __global const mps_acc* stencil, __global const mps_acc* x,
+                                  __global const mps_acc* b) {
+    int cx, cy, cz;
+    mps_cell_coordinates(c, ny, nz, &cx, &cy, &cz);
+    return mgCellResidualAt(c, cx, cy, cz, nx, ny, nz, stencil, x, b);
+}
+
+/* The residual of the level below (fx x fy x fz cells) at the coarse cell (x, y, z): its children's summed. */
+MPS_INLINE mps_acc mgChildrenSumAt(const int x, const int y, const int z, const int fx, const int fy,
+                                   const int fz, __global const mps_acc* t) {
     mps_acc sum = 0;
     for (int ix = 2 * x; ix < min(2 * x + 2, fx); ++ix)
         for (int iy = 2 * y; iy < min(2 * y + 2, fy); ++iy)
             for (int iz = 2 * z; iz < min(2 * z + 2, fz); ++iz) sum += t[mps_cell_at(ix, iy, iz, fy, fz)];
     return sum;
+}
+
+MPS_INLINE mps_acc mgChildrenSum(const int c, const int fx, const int fy, const int fz, const int cy,
+                                 const int cz, __global const mps_acc* t) {
+    int x, y, z;
+    mps_cell_coordinates(c, cy, cz, &x, &y, &z);
+    return mgChildrenSumAt(x, y, z, fx, fy, fz, t);
 }
 
 MPS_INLINE int mgParent(const int f, const int fy, const int fz, const int cy, const int cz) {
@@ -293,14 +329,39 @@ __kernel void multigridProlongCells(const int cells, const int fy, const int fz,
 #define MG_ITEMS_ WORK_GROUP
 #define MG_BARRIER_() barrier(CLK_GLOBAL_MEM_FENCE)
 #endif
+/* for every cell c of a level of nx x ny x nz cells, at (cx, cy, cz), shared out over the work-group:
+ *   FOR_EACH_CELL_(nx, ny, nz, c, cx, cy, cz) { ... } END_EACH_CELL_
+ * By one work-item the coordinates are counted along, without the divisions of mps_cell_coordinates. */
+#if MG_ITEMS_ == 1
+#define FOR_EACH_CELL_(nx, ny, nz, c, cx, cy, cz)      \
+    for (int cx = 0, c = 0; cx < (nx); ++cx)           \
+        for (int cy = 0; cy < (ny); ++cy)              \
+            for (int cz = 0; cz < (nz); ++cz, ++c) {
+#else
+#define FOR_EACH_CELL_(nx, ny, nz, c, cx, cy, cz)                                 \
+    for (int c = get_local_id(0); c < (nx) * (ny) * (nz); c += MG_ITEMS_) {       \
+        int cx, cy, cz;                                                            \
+        mps_cell_coordinates(c, ny, nz, &cx, &cy, &cz);
+#endif
+#define END_EACH_CELL_ }
 #define MG_LEVEL_(l, nx, ny, nz, o) \
     const int nx = level[4 * (l)], ny = level[4 * (l) + 1], nz = level[4 * (l) + 2], o = level[4 * (l) + 3]
+/* t = r - A e on a level's cells; r itself where the stencil is 0, as the sum would give. */
+MPS_INLINE void mgResidualOfCells(const int nx, const int ny, const int nz, const int o,
+                                  __global const mps_acc* stencils, __global const int* occupied,
+                                  __global const mps_acc* r, __global const mps_acc* e, __global mps_acc* t) {
+    FOR_EACH_CELL_(nx, ny, nz, c, x, y, z)
+        t[o + c] = occupied[o + c] ? mgCellResidualAt(c, x, y, z, nx, ny, nz, stencils + STENCIL_ * o, e + o, r + o)
+                                   : r[o + c];
+    END_EACH_CELL_
+}
+
 MPS_INLINE void mgSweepCells(const int nx, const int ny, const int nz, const int o, const mps_acc omega,
-                             __global const mps_acc* stencils, __global const mps_acc* inverseDiagonal,
-                             __global const mps_acc* r, __global mps_acc* e, __global mps_acc* t) {
+                             __global const mps_acc* stencils, __global const int* occupied,
+                             __global const mps_acc* inverseDiagonal, __global const mps_acc* r,
+                             __global mps_acc* e, __global mps_acc* t) {
     const int cells = nx * ny * nz;
-    for (int c = get_local_id(0); c < cells; c += MG_ITEMS_)
-        t[o + c] = mgCellResidual(c, nx, ny, nz, stencils + STENCIL_ * o, e + o, r + o);
+    mgResidualOfCells(nx, ny, nz, o, stencils, occupied, r, e, t);
     MG_BARRIER_();
     for (int c = o + get_local_id(0); c < o + cells; c += MG_ITEMS_) e[c] += omega * inverseDiagonal[c] * t[c];
     MG_BARRIER_();
@@ -308,8 +369,8 @@ MPS_INLINE void mgSweepCells(const int nx, const int ny, const int nz, const int
 
 __kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1))) void multigridCellCycle(
     const int first, const int levels, __global const int* level, const mps_acc omega, const mps_acc scale,
-    const int sweeps, __global const mps_acc* stencils, __global const mps_acc* inverseDiagonal,
-    __global mps_acc* r, __global mps_acc* e, __global mps_acc* t) {
+    const int sweeps, __global const mps_acc* stencils, __global const int* occupied,
+    __global const mps_acc* inverseDiagonal, __global mps_acc* r, __global mps_acc* e, __global mps_acc* t) {
     const int lid = get_local_id(0);
     if (MG_ITEMS_ == 1 && lid != 0) return;
     for (int l = first;; ++l) {
@@ -318,20 +379,23 @@ __kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1))) void multigridC
         for (int c = o + lid; c < o + cells; c += MG_ITEMS_) e[c] = omega * inverseDiagonal[c] * r[c];
         MG_BARRIER_();
         for (int s = 1; s < (last ? 2 * sweeps : sweeps); ++s)
-            mgSweepCells(nx, ny, nz, o, omega, stencils, inverseDiagonal, r, e, t);
+            mgSweepCells(nx, ny, nz, o, omega, stencils, occupied, inverseDiagonal, r, e, t);
         if (last) break;
-        for (int c = lid; c < cells; c += MG_ITEMS_)
-            t[o + c] = mgCellResidual(c, nx, ny, nz, stencils + STENCIL_ * o, e + o, r + o);
+        mgResidualOfCells(nx, ny, nz, o, stencils, occupied, r, e, t);
         MG_BARRIER_();
         MG_LEVEL_(l + 1, cx, cy, cz, co);
-        for (int c = lid; c < cx * cy * cz; c += MG_ITEMS_) r[co + c] = mgChildrenSum(c, nx, ny, nz, cy, cz, t + o);
+        FOR_EACH_CELL_(cx, cy, cz, c, x, y, z)
+            r[co + c] = mgChildrenSumAt(x, y, z, nx, ny, nz, t + o);
+        END_EACH_CELL_
         MG_BARRIER_();
     }
     for (int l = levels - 2; l >= first; --l) {
         MG_LEVEL_(l, nx, ny, nz, o);
         MG_LEVEL_(l + 1, cx, cy, cz, co);
-        for (int f = lid; f < nx * ny * nz; f += MG_ITEMS_) e[o + f] += scale * e[co + mgParent(f, ny, nz, cy, cz)];
+        FOR_EACH_CELL_(nx, ny, nz, f, x, y, z)
+            e[o + f] += scale * e[co + mps_cell_at(x >> 1, y >> 1, z >> 1, cy, cz)];
+        END_EACH_CELL_
         MG_BARRIER_();
-        for (int s = 0; s < sweeps; ++s) mgSweepCells(nx, ny, nz, o, omega, stencils, inverseDiagonal, r, e, t);
+        for (int s = 0; s < sweeps; ++s) mgSweepCells(nx, ny, nz, o, omega, stencils, occupied, inverseDiagonal, r, e, t);
     }
 }
