@@ -78,6 +78,7 @@ class DeviceMultigrid {
         const std::size_t cells1 = levels_.front().count();
         rowStencil_ = program.buffer<Acc>(n * stencil_);
         rowResidual_ = program.buffer<Acc>(n);
+        if (settings.cycle == "coarseFirst") rowSweep_ = program.buffer<Acc>(n);
         partial_ = program.buffer<Acc>(2 * (program.partialPerItem ? program.groupsFor(n) * program.workGroup
                                                                     : program.groupsFor(n)));
         key_ = program.buffer<cl_int>(n);
@@ -126,6 +127,7 @@ class DeviceMultigrid {
     // z = M^-1 r, one V-cycle. `started`: z holds the first sweep, omega D^-1 r, already (the solver's
     // updates make it on their way).
     void apply(const Operator& A, const cl::Buffer& r, cl::Buffer& z, bool started = false) {
+        if (settings_.cycle == "coarseFirst") return applyCoarseFirst(A, r, z);
         const Acc omega = static_cast<Acc>(settings_.omega), scale = static_cast<Acc>(settings_.coarseCorrection);
         const Level& first = levels_.front();
         if (!started) program_.run("multigridJacobiStart", n_, count(), cl_int(0), omega, inverseDiagonal_, r, z);
@@ -141,6 +143,28 @@ class DeviceMultigrid {
     }
 
   private:
+    // cycle coarseFirst: the correction from r, the sweeps, the correction from the residual after them. With
+    // one sweep its residuals come from A P (the row stencils) instead of products by A.
+    void applyCoarseFirst(const Operator& A, const cl::Buffer& r, cl::Buffer& z) {
+        const Acc omega = static_cast<Acc>(settings_.omega), scale = static_cast<Acc>(settings_.coarseCorrection);
+        const Level& first = levels_.front();
+        program_.run("multigridRestrictRows", first.count(), first.size(), cellStart_, order_, r, r_);
+        cycle(0);
+        program_.run("multigridCoarseFirstRows", n_, count(), packed_, first.cells[0], first.cells[1],
+                     first.cells[2], scale, e_, rowStencil_, omega, inverseDiagonal_, r, rowResidual_, rowSweep_, z);
+        if (settings_.sweeps == 1) {
+            program_.run("multigridRestrictSwept", first.count() * program_.rowLanes, first.size(), first.cells[0], first.cells[1],
+                         first.cells[2], cellStart_, order_, count(), rowStencil_, rowResidual_, rowSweep_, r_);
+        } else {
+            for (int s = 1; s < settings_.sweeps; ++s) sweepRows(A, r, z);
+            residualOfRows(A, r, z);
+            program_.run("multigridRestrictRows", first.count(), first.size(), cellStart_, order_, rowResidual_,
+                         r_);
+        }
+        cycle(0);
+        program_.run("multigridProlongRows", n_, count(), packed_, first.cells[1], first.cells[2], scale, e_, z);
+    }
+
     struct Level {
         std::array<cl_int, 3> cells;
         cl_int offset = 0;  // of its cells in the packed buffers
@@ -206,7 +230,7 @@ class DeviceMultigrid {
     std::vector<Level> levels_;  // level 1 first
     DeviceScan scan_;
     cl::Buffer stencils_, inverseDiagonals_, occupied_, r_, e_, t_, table_;  // the levels' cells, packed
-    cl::Buffer rowStencil_, rowResidual_, partial_, key_, order_, identity_, perCell_, cellStart_, fill_, packed_;
+    cl::Buffer rowStencil_, rowResidual_, rowSweep_, partial_, key_, order_, identity_, perCell_, cellStart_, fill_, packed_;
     cl::Buffer inverseDiagonal_, rowCell_;  // of the matrix set up
 };
 

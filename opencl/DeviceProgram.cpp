@@ -40,11 +40,21 @@ Built& builtFor(const cl::Device& device, const std::vector<std::string>& source
     return programs.emplace(key, Built{context->second, program}).first->second;
 }
 
+// The -DROW_LANES=N of the build options (1 without it, as linalg.cl takes it).
+std::size_t lanesIn(const std::string& options) {
+    const std::string key = "-DROW_LANES=";
+    const std::size_t at = options.find(key);
+    return at == std::string::npos ? 1 : std::stoul(options.substr(at + key.size()));
+}
+
 }  // namespace
 
 DeviceProgram::DeviceProgram(const cl::Device& d, const std::vector<std::string>& sources,
                              const std::string& options, std::size_t wg)
-    : device(d), workGroup(wg), partialPerItem(options.find("-DPARTIAL_PER_ITEM") != std::string::npos) {
+    : device(d),
+      workGroup(wg),
+      partialPerItem(options.find("-DPARTIAL_PER_ITEM") != std::string::npos),
+      rowLanes(lanesIn(options)) {
     const Built& built = builtFor(d, sources, options, buildSeconds);
     context = built.context;
     program = built.program;

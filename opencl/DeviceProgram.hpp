@@ -81,6 +81,7 @@ class DeviceProgram {
     cl::Program program;
     std::size_t workGroup;
     bool partialPerItem;      // built with PARTIAL_PER_ITEM, the layout for CPU devices (ProgramOptions.cpp)
+    std::size_t rowLanes;     // work-items to a matrix row (ROW_LANES of the build options)
     double buildSeconds = 0;  // 0 where the program was already built in this process
 
   private:

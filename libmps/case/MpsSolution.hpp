@@ -9,10 +9,18 @@ namespace mps {
 
 // `multigrid { ... }` of the p solver, for `preconditioner multigrid;` (mps/Multigrid.hpp): one V-cycle over
 // the particles and cells of the largest radius over their box, as many levels as halving the cells takes.
+// The default scale of the coarse correction of `cycle coarseFirst` (the settings' own is smoothFirst's).
+constexpr double coarseFirstCorrection = 1.25;
+
 struct MultigridSettings {
+    // The particles' level: smoothFirst, sweeps - coarse correction - sweeps (the cells' levels always so), or
+    // coarseFirst, coarse correction - sweeps - coarse correction, which with one sweep takes no product by the
+    // matrix on the device (the residuals after a coarse correction come from A P, Multigrid.hpp).
+    std::string cycle = "smoothFirst";  // smoothFirst | coarseFirst
     int sweeps = 1;                 // weighted Jacobi sweeps before and after each coarse correction
     double omega = 0.8;             // the Jacobi weight
     double coarseCorrection = 1.5;  // the scale of the coarse correction (over-correction, Blaheta 1986)
+                                    // (coarseFirstCorrection when the cycle is coarseFirst)
     int maxLevels = 12;             // levels, the particles' own included
 };
 

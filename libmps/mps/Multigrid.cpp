@@ -120,21 +120,32 @@ void Multigrid::residualOfCells(const Level& L, const std::vector<double>& x, co
 void Multigrid::apply(const double* r, double* z) const {
     const std::size_t n = system_->rows();
     const double omega = settings_.omega;
-    for (std::size_t i = 0; i < n; ++i) z[i] = omega * inverseDiagonal_[i] * r[i];
     auto sweep = [&] {
         residualOfRows(z, r, t_);
         for (std::size_t i = 0; i < n; ++i) z[i] += omega * inverseDiagonal_[i] * t_[i];
     };
-    for (int s = 1; s < settings_.sweeps; ++s) sweep();
+    // z += coarseCorrection P e, e the cells' cycle on the restriction of the residual b.
+    auto correct = [&](const double* b) {
+        const Level& first = levels_.front();
+        std::fill(first.r.begin(), first.r.end(), 0.0);
+        for (std::size_t i = 0; i < n; ++i)
+            if (aggregateOf_[i] >= 0) first.r[aggregateOf_[i]] += b[i];
+        cycle(0);
+        for (std::size_t i = 0; i < n; ++i)
+            if (aggregateOf_[i] >= 0) z[i] += settings_.coarseCorrection * first.e[aggregateOf_[i]];
+    };
+    if (settings_.cycle == "coarseFirst") {
+        std::fill(z, z + n, 0.0);
+        correct(r);
+        for (int s = 0; s < settings_.sweeps; ++s) sweep();
+    } else {
+        for (std::size_t i = 0; i < n; ++i) z[i] = omega * inverseDiagonal_[i] * r[i];
+        for (int s = 1; s < settings_.sweeps; ++s) sweep();
+    }
     residualOfRows(z, r, t_);
-    const Level& first = levels_.front();
-    std::fill(first.r.begin(), first.r.end(), 0.0);
-    for (std::size_t i = 0; i < n; ++i)
-        if (aggregateOf_[i] >= 0) first.r[aggregateOf_[i]] += t_[i];
-    cycle(0);
-    for (std::size_t i = 0; i < n; ++i)
-        if (aggregateOf_[i] >= 0) z[i] += settings_.coarseCorrection * first.e[aggregateOf_[i]];
-    for (int s = 0; s < settings_.sweeps; ++s) sweep();
+    correct(t_.data());
+    if (settings_.cycle != "coarseFirst")
+        for (int s = 0; s < settings_.sweeps; ++s) sweep();
 }
 
 // levels_[l].e from levels_[l].r.

@@ -11,6 +11,12 @@
 // the correction up scaled by coarseCorrection (piecewise-constant
 // prolongation undershoots smooth errors; Blaheta 1986, Notay 2010 scale it by
 // 1.5-2), the same sweeps again; on the coarsest level 2 x sweeps sweeps.
+// With `cycle coarseFirst` the particles' level turns this round: the
+// correction from the residual r itself, the sweeps, the correction again
+// (the cells' levels as before). It is as symmetric, and on the device its
+// residuals come without a product by A: after a correction the residual is
+// t - c A P e, and the one restricted after the sweeps, P^T (t - A s) for
+// the sweep s = omega D^-1 t, is P^T t - (A P)^T s (A symmetric).
 // Each part is the same linear map every time and the cycle is symmetric,
 // so CG can take it. The device runs the same cycle
 // (the OpenCL backend's DeviceMultigrid).

@@ -8,7 +8,10 @@
  * multigridCoarsen per coarser level. Per V-cycle: multigridJacobiStart / multigridJacobiAdd
  * (the sweeps; the rows' residual is linalg.cl's or matrixFree.cl's) and
  * multigridRestrictRows down, the cycle of the cells, multigridCorrectRows up
- * (the correction and the first sweep after it, by A P instead of A).
+ * (the correction and the first sweep after it, by A P instead of A). With
+ * `cycle coarseFirst`: multigridRestrictRows of r, the cells' cycle,
+ * multigridCoarseFirstRows (the correction and the sweep), multigridRestrictSwept
+ * (the residual after them from A P), the cells' cycle, multigridProlongRows.
  * The cells' cycle is a launch per operation and level on GPUs
  * (multigridCellResidual, multigridRestrictCells, multigridProlongCells and
  * the Jacobi kernels) down to the first level small enough for one
@@ -278,6 +281,21 @@ __kernel void multigridRestrictRows(const int cells, __global const int* cellSta
     r[c] = sum;
 }
 
+/* (A P e)_i of row i in the level-1 cell packed in a (>= 0): its row stencil times e over the cells around. */
+MPS_INLINE mps_acc mgRowTimesCells(const int i, const int a, const int count, const int nx, const int ny,
+                                   const int nz, __global const mps_acc* rowStencil, __global const mps_acc* e) {
+    const int cx = a >> 20, cy = (a >> 10) & 1023, cz = a & 1023;
+    mps_acc ape = 0;
+    FOR_EACH_STENCIL_ENTRY_(cx, cy, cz, nx, ny, nz, k, j)
+        ape += rowStencil[k * count + i] * e[j];
+    END_EACH_STENCIL_ENTRY_
+    return ape;
+}
+
+MPS_INLINE int mgCellOf(const int a, const int ny, const int nz) {
+    return mps_cell_at(a >> 20, (a >> 10) & 1023, a & 1023, ny, nz);
+}
+
 /* z += scale P e, then the first Jacobi sweep after it, z += omega D^-1 (t - scale A P e), t being the
  * residual before the correction: the row stencils are A P, so the sweep needs no product by A. Rows off the
  * equation get no correction. */
@@ -291,15 +309,88 @@ __kernel void multigridCorrectRows(const int count, __global const int* packed, 
     const int a = packed[i];
     mps_acc ti = t[i];
     if (a >= 0) {
-        const int cx = a >> 20, cy = (a >> 10) & 1023, cz = a & 1023;
-        mps_acc ape = 0;
-        FOR_EACH_STENCIL_ENTRY_(cx, cy, cz, nx, ny, nz, k, j)
-            ape += rowStencil[k * count + i] * e[j];
-        END_EACH_STENCIL_ENTRY_
-        z[i] += scale * e[mps_cell_at(cx, cy, cz, ny, nz)];
+        const mps_acc ape = mgRowTimesCells(i, a, count, nx, ny, nz, rowStencil, e);
+        z[i] += scale * e[mgCellOf(a, ny, nz)];
         ti -= scale * ape;
     }
     z[i] += omega * inverseDiagonal[i] * ti;
+}
+
+/* cycle coarseFirst, its start: z = scale P e (e from the residual r itself), then the first sweep, with the
+ * residual before it, t = r - scale A P e, and the sweep, s = omega D^-1 t, kept for multigridRestrictSwept. */
+__kernel void multigridCoarseFirstRows(const int count, __global const int* packed, const int nx, const int ny,
+                                       const int nz, const mps_acc scale, __global const mps_acc* e,
+                                       __global const mps_acc* rowStencil, const mps_acc omega,
+                                       __global const mps_acc* inverseDiagonal, __global const mps_acc* r,
+                                       __global mps_acc* t, __global mps_acc* s, __global mps_acc* z) {
+    const int i = get_global_id(0);
+    if (i >= count) return;
+    const int a = packed[i];
+    mps_acc zi = 0, ti = r[i];
+    if (a >= 0) {
+        const mps_acc ape = mgRowTimesCells(i, a, count, nx, ny, nz, rowStencil, e);
+        zi = scale * e[mgCellOf(a, ny, nz)];
+        ti -= scale * ape;
+    }
+    const mps_acc si = omega * inverseDiagonal[i] * ti;
+    t[i] = ti;
+    s[i] = si;
+    z[i] = zi + si;
+}
+
+/* cycle coarseFirst, the level-1 residual after the sweep s without a product by A: P^T (t - A s) =
+ * P^T t - (A P)^T s. Cell c takes its rows' t, and from the rows i of each cell around, A P's entry of row i
+ * at c (the offset from i's cell to c, the opposite of k: entry STENCIL_ - 1 - k) times s_i: here the part of
+ * the rows lane, lane + lanes, ... of each cell. */
+MPS_INLINE mps_acc mgSweptResidualPart(const int c, const int lane, const int lanes, const int nx, const int ny,
+                                       const int nz, __global const int* cellStart, __global const int* order,
+                                       const int count, __global const mps_acc* rowStencil,
+                                       __global const mps_acc* t, __global const mps_acc* s) {
+    int cx, cy, cz;
+    mps_cell_coordinates(c, ny, nz, &cx, &cy, &cz);
+    mps_acc sum = 0;
+    for (int m = cellStart[c] + lane; m < cellStart[c + 1]; m += lanes) sum += t[order[m]];
+    FOR_EACH_STENCIL_ENTRY_(cx, cy, cz, nx, ny, nz, k, j)
+        __global const mps_acc* entry = rowStencil + (STENCIL_ - 1 - k) * count;
+        for (int m = cellStart[j] + lane; m < cellStart[j + 1]; m += lanes) {
+            const int i = order[m];
+            sum -= entry[i] * s[i];
+        }
+    END_EACH_STENCIL_ENTRY_
+    return sum;
+}
+
+/* r (level 1) from it: a work-item a cell on CPU devices; on GPUs ROW_LANES work-items to a cell, so that the
+ * cells' rows are read in runs and the few cells fill the device (launched for cells x ROW_LANES items). */
+__kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1))) void multigridRestrictSwept(
+    const int cells, const int nx, const int ny, const int nz, __global const int* cellStart,
+    __global const int* order, const int count, __global const mps_acc* rowStencil, __global const mps_acc* t,
+    __global const mps_acc* s, __global mps_acc* r) {
+#if ROW_LANES == 1
+    const int c = get_global_id(0);
+    if (c < cells) r[c] = mgSweptResidualPart(c, 0, 1, nx, ny, nz, cellStart, order, count, rowStencil, t, s);
+#else
+    __local mps_acc sa[WORK_GROUP];
+    const int lid = get_local_id(0), lane = lid % ROW_LANES, c = get_global_id(0) / ROW_LANES;
+    sa[lid] = c < cells ? mgSweptResidualPart(c, lane, ROW_LANES, nx, ny, nz, cellStart, order, count, rowStencil,
+                                              t, s)
+                        : 0;
+    barrier(CLK_LOCAL_MEM_FENCE);
+    for (int stride = ROW_LANES / 2; stride > 0; stride >>= 1) {
+        if (lane < stride) sa[lid] += sa[lid + stride];
+        barrier(CLK_LOCAL_MEM_FENCE);
+    }
+    if (lane == 0 && c < cells) r[c] = sa[lid];
+#endif
+}
+
+/* cycle coarseFirst, its end: z += scale P e. */
+__kernel void multigridProlongRows(const int count, __global const int* packed, const int ny, const int nz,
+                                   const mps_acc scale, __global const mps_acc* e, __global mps_acc* z) {
+    const int i = get_global_id(0);
+    if (i >= count) return;
+    const int a = packed[i];
+    if (a >= 0) z[i] += scale * e[mgCellOf(a, ny, nz)];
 }
 
 /* A coarser level's residual (at `offset`): the residuals t of the level below (at fineOffset) summed by cell. */

@@ -17,6 +17,7 @@
 #include "OnDevice.hpp"
 #include "OpenClDevices.hpp"
 #include "TestCase.hpp"
+#include "mps/PressureSolver.hpp"
 #include "mps/ReferenceBackend.hpp"
 
 using namespace mps;
@@ -163,17 +164,28 @@ TEST(OpenClBackend, SolversAgreeWithTheDirectSolve) {
     for (std::size_t lanes : {0, 8, 32})
         for (const char* precision : {"double", "single"})
             for (const char* solver : {"BiCGSTAB", "CG"})
-              for (const char* preconditioner : {"Jacobi", "multigrid"}) {
+              for (const char* preconditioner : {"Jacobi", "multigrid", "multigrid coarseFirst"}) {
                 SCOPED_TRACE(std::to_string(lanes) + " lanes per row, " + preconditioner);
                 PressureSolverSettings settings;
                 settings.solver = solver;
-                settings.preconditioner = preconditioner;
+                settings.preconditioner = std::string(preconditioner).substr(0, std::string(preconditioner).find(' '));
+                if (std::string(preconditioner) == "multigrid coarseFirst") {
+                    settings.multigrid.cycle = "coarseFirst";  // its residuals from A P, without products
+                    settings.multigrid.coarseCorrection = coarseFirstCorrection;
+                }
                 // single: the matrix is stored in float, the solver's vectors in double.
                 settings.tolerance = 1e-10;
                 settings.maxIter = 5000;
                 std::vector<double> p(sys.rows(), 0.0);
                 const PressureSolveReport r = openClSolve(device(precision), settings, sys, p, lanes, &aggregates);
                 EXPECT_TRUE(r.converged) << precision << " " << solver << " residual " << r.finalResidual;
+                if (std::string(preconditioner) != "Jacobi" && std::string(precision) == "double") {
+                    // The same preconditioner as the reference's takes as many iterations, give or take
+                    // rounding (a cycle that differed, still positive definite, would converge, more slowly).
+                    std::vector<double> q(sys.rows(), 0.0);
+                    const PressureSolveReport cpu = PressureSolver(settings).solve(sys, q, &aggregates);
+                    EXPECT_NEAR(r.iterations, cpu.iterations, 1 + cpu.iterations / 10) << solver;
+                }
                 EXPECT_NEAR(r.initialResidual, 1.0, 1e-6);
                 if (std::string(precision) == "double")
                     EXPECT_NEAR(relativeResidual(sys, p), r.finalResidual, 1e-3 * r.finalResidual + 1e-12);

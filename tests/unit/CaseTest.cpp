@@ -157,18 +157,24 @@ TEST(Case, MultigridSettingsAreReadAndChecked) {
     auto files = test::smallCase2D();
     files["system/mpsSolution"] =
         "solvers { p { solver CG; preconditioner multigrid;\n"
-        "multigrid { sweeps 2; omega 0.7; coarseCorrection 1.2; maxLevels 4; } } }\n";
+        "multigrid { cycle coarseFirst; sweeps 2; omega 0.7; coarseCorrection 1.2; maxLevels 4; } } }\n";
     const PressureSolverSettings s = readCase(test::writeCase("case-multigrid", files)).pressureSolver;
     EXPECT_EQ(s.preconditioner, "multigrid");
+    EXPECT_EQ(s.multigrid.cycle, "coarseFirst");
     EXPECT_EQ(s.multigrid.sweeps, 2);
     EXPECT_EQ(s.multigrid.omega, 0.7);
     EXPECT_EQ(s.multigrid.coarseCorrection, 1.2);
     EXPECT_EQ(s.multigrid.maxLevels, 4);
     files["system/mpsSolution"] = "solvers { p { solver CG; preconditioner multigrid; } }\n";
     const MultigridSettings defaults = readCase(test::writeCase("case-multigrid-default", files)).pressureSolver.multigrid;
+    EXPECT_EQ(defaults.cycle, "smoothFirst");
     EXPECT_EQ(defaults.sweeps, 1);
     EXPECT_EQ(defaults.coarseCorrection, 1.5);
+    files["system/mpsSolution"] = "solvers { p { solver CG; preconditioner multigrid; multigrid { cycle coarseFirst; } } }\n";
+    EXPECT_EQ(readCase(test::writeCase("case-multigrid-coarse-first", files)).pressureSolver.multigrid.coarseCorrection,
+              1.25);
     for (const auto& [entry, message] : std::vector<std::pair<std::string, std::string>>{
+             {"cycle W;", "smoothFirst"},
              {"sweeps 0;", "sweeps must lie in [1, 20]"},
              {"omega 1.5;", "omega must lie in (0, 1]"},
              {"coarseCorrection 2;", "coarseCorrection must lie in (0, 2)"},

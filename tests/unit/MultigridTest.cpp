@@ -72,11 +72,20 @@ double dot(const std::vector<double>& a, const std::vector<double>& b) {
     return s;
 }
 
+// The cycles of `multigrid { cycle ...; }`, each with a coarse correction it converges well with.
+MultigridSettings cycleOf(const std::string& cycle) {
+    MultigridSettings m;
+    m.cycle = cycle;
+    if (cycle == "coarseFirst") m.coarseCorrection = coarseFirstCorrection;
+    return m;
+}
+
 PressureSolveReport solve(const Tank& t, const std::string& solver, const std::string& preconditioner,
-                          double tolerance, std::vector<double>& p) {
+                          double tolerance, std::vector<double>& p, const std::string& cycle = "smoothFirst") {
     PressureSolverSettings s;
     s.solver = solver;
     s.preconditioner = preconditioner;
+    s.multigrid = cycleOf(cycle);
     s.tolerance = tolerance;
     s.maxIter = 10000;
     p.assign(t.system.rows(), 0.0);
@@ -86,10 +95,12 @@ PressureSolveReport solve(const Tank& t, const std::string& solver, const std::s
 }  // namespace
 
 TEST(Multigrid, CycleIsSymmetricAndPositiveDefinite) {
-    for (int dimensions : {2, 3}) {
+    for (int dimensions : {2, 3})
+      for (const char* cycle : {"smoothFirst", "coarseFirst"}) {
+        SCOPED_TRACE(cycle);
         const Tank t(dimensions, dimensions == 3 ? 24 : 40, dimensions == 3 ? 14 : 20);
         Multigrid mg;
-        mg.setup(t.system, t.aggregates, MultigridSettings{});
+        mg.setup(t.system, t.aggregates, cycleOf(cycle));
         EXPECT_GE(mg.levels(), 4) << dimensions << "D";  // rows, then cells halved down to one
         std::mt19937 random(11);
         std::normal_distribution<double> normal;
@@ -110,17 +121,18 @@ TEST(Multigrid, SolvesReachTheExactPressureInAFractionOfJacobisIterations) {
         const Tank t(dimensions, dimensions == 3 ? 24 : 40, dimensions == 3 ? 14 : 20);
         std::vector<double> exact, p;
         solve(t, "CG", "Jacobi", 1e-14, exact);
-        for (const char* solver : {"CG", "BiCGSTAB"}) {
-            SCOPED_TRACE(std::string(solver) + " " + std::to_string(dimensions) + "D");
+        for (const char* solver : {"CG", "BiCGSTAB"})
+          for (const char* cycle : {"smoothFirst", "coarseFirst"}) {
+            SCOPED_TRACE(std::string(solver) + " " + cycle + " " + std::to_string(dimensions) + "D");
             const PressureSolveReport jacobi = solve(t, solver, "Jacobi", 1e-10, p);
-            const PressureSolveReport multigrid = solve(t, solver, "multigrid", 1e-10, p);
+            const PressureSolveReport multigrid = solve(t, solver, "multigrid", 1e-10, p, cycle);
             EXPECT_TRUE(multigrid.converged);
             EXPECT_LE(multigrid.finalResidual, 1.5e-10);
             std::vector<double> difference(p.size());
             for (std::size_t i = 0; i < p.size(); ++i) difference[i] = p[i] - exact[i];
             EXPECT_LT(std::sqrt(dot(difference, difference) / dot(exact, exact)), 1e-7);
-            std::printf("%dD %s to 1e-10: %d iterations with Jacobi, %d with multigrid\n", dimensions, solver,
-                        jacobi.iterations, multigrid.iterations);
+            std::printf("%dD %s to 1e-10: %d iterations with Jacobi, %d with multigrid (%s)\n", dimensions, solver,
+                        jacobi.iterations, multigrid.iterations, cycle);
             EXPECT_LT(multigrid.iterations * 3, jacobi.iterations);
         }
     }
