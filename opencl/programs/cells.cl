@@ -110,7 +110,7 @@ __kernel void listNeighbours(const int count, __global const REAL* x, __global c
     int k = 0;
     FOR_EACH_NEIGHBOUR(xi, yi, zi, j)
         if (j == i) continue;
-        const REAL dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
+        const REAL dx = x[j] - xi, dy = y[j] - yi, dz = Z_OFFSET(z, j, zi);
         if (dx * dx + dy * dy + dz * dz <= radius * radius) {
             if (k < capacity) neighbourIds[id[i] * capacity + k] = id[j];
             ++k;

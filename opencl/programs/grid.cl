@@ -70,6 +70,14 @@ MPS_INLINE int cellKey(const REAL x, const REAL y, const REAL z, const REAL grid
     }
 /* clang-format on */
 
+/* The offsets along z between particles, in the walks: in 2D the compiler
+ * folds them to 0, and z is not read (a third of the loads of a candidate). */
+#if DIM == 3
+#define Z_OFFSET(z, j, zi) ((z)[j] - (zi))
+#else
+#define Z_OFFSET(z, j, zi) ((REAL)0)
+#endif
+
 /* The cells each way that hold every particle within `radius` of a particle
  * in the middle cell: two particles less than k cells wide apart lie at most
  * k cells apart, and the grid's cells take the largest radius in CELL_REACH

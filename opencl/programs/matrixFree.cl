@@ -26,7 +26,7 @@ MPS_INLINE mps_acc matrixFreeRowTimes(const int i, __global const REAL* x, __glo
             continue;
         }
         if (!mps_has_pressure(type[j]) || surface[j]) continue;
-        const REAL dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
+        const REAL dx = x[j] - xi, dy = y[j] - yi, dz = Z_OFFSET(z, j, zi);
         const REAL r2 = dx * dx + dy * dy + dz * dz;
         if (r2 >= re2) continue;
         const REAL a = mps_laplacian_entry(PRESSURE_LAPLACIAN, KERNEL, DIM, reLaplacian, coefficient, r2);

@@ -31,7 +31,7 @@ __kernel void explicitStep(const int count, __global const REAL* x, __global con
         const REAL re2 = reLaplacian * reLaplacian;
         FOR_EACH_NEIGHBOUR(xi, yi, zi, j)
             if (j == i) continue;
-            const REAL dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
+            const REAL dx = x[j] - xi, dy = y[j] - yi, dz = Z_OFFSET(z, j, zi);
             const REAL r2 = dx * dx + dy * dy + dz * dz;
             if (r2 >= re2) continue;
             mps_viscosity_add(lap, KERNEL, reLaplacian, r2, u[j] - ui, v[j] - vi, w[j] - wi);
@@ -74,7 +74,7 @@ __kernel void collide(const int count, __global const REAL* x, __global const RE
         const int reach = cellsWithin(distance, cellSize); /* the few cells a collision needs */
         FOR_EACH_NEIGHBOUR_WITHIN(xi, yi, zi, reach, j)
             if (j == i) continue;
-            const REAL ex = x[j] - xi, ey = y[j] - yi, ez = z[j] - zi;
+            const REAL ex = x[j] - xi, ey = y[j] - yi, ez = Z_OFFSET(z, j, zi);
             const REAL r2 = ex * ex + ey * ey + ez * ez;
             if (r2 > d2) continue;
             mps_collision_add(change, massShare, r2, ex, ey, ez, u[i] - u[j], v[i] - v[j], w[i] - w[j]);
@@ -123,7 +123,7 @@ __kernel void shiftParticles(const int count, __global const REAL* x, __global c
         mps_shift_sum sum = {0, {0, 0, 0}, {0, 0, 0}, {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}};
         FOR_EACH_NEIGHBOUR(xi, yi, zi, j)
             if (j == i) continue;
-            const REAL dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
+            const REAL dx = x[j] - xi, dy = y[j] - yi, dz = Z_OFFSET(z, j, zi);
             const REAL r2 = dx * dx + dy * dy + dz * dz;
             if (r2 >= re2) continue;
             mps_shift_add(&sum, KERNEL, re, r2, dx, dy, dz, u[j] - ui, v[j] - vi, w[j] - wi);
@@ -158,7 +158,7 @@ __kernel void numberDensity(const int count, __global const REAL* x, __global co
     mps_density_sum sum = {0, {0, 0, 0}};
     FOR_EACH_NEIGHBOUR(xi, yi, zi, j)
         if (j == i) continue;
-        const REAL dx = xi - x[j], dy = yi - y[j], dz = zi - z[j];
+        const REAL dx = xi - x[j], dy = yi - y[j], dz = -Z_OFFSET(z, j, zi);
         const REAL r2 = dx * dx + dy * dy + dz * dz;
         if (r2 >= re2) continue;
         mps_density_add(&sum, KERNEL, re, r2, dx, dy, dz);
@@ -198,7 +198,7 @@ __kernel void pressureSource(const int count, __global const REAL* x, __global c
         const REAL rowRe2 = inEquation ? reLaplacian * reLaplacian : 0;
         FOR_EACH_NEIGHBOUR(xi, yi, zi, j)
             if (j == i) continue;
-            const REAL dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
+            const REAL dx = x[j] - xi, dy = y[j] - yi, dz = Z_OFFSET(z, j, zi);
             const REAL r2 = dx * dx + dy * dy + dz * dz;
             if (r2 < rowRe2 && mps_has_pressure(type[j]) && !surface[j]) ++entries;
             if (r2 >= re2) continue;
@@ -239,7 +239,7 @@ __kernel void correctByPressure(const int count, __global const REAL* x, __globa
         mps_acc correction[6] = {0, 0, 0, 0, 0, 0};
         FOR_EACH_NEIGHBOUR(xi, yi, zi, j)
             if (j == i || !mps_gradient_takes(type[j], surface[j])) continue;
-            const REAL dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
+            const REAL dx = x[j] - xi, dy = y[j] - yi, dz = Z_OFFSET(z, j, zi);
             const REAL r2 = dx * dx + dy * dy + dz * dz;
             if (r2 >= re2) continue;
             if (mps_gradient_uses_minimum(PRESSURE_GRADIENT)) mps_lower_reference(&reference, p[j]);

@@ -22,7 +22,7 @@ __kernel void surfacePressure(const int count, __global const REAL* x, __global 
         mps_surface_sum sum = mps_surface_sum_zero();
         FOR_EACH_NEIGHBOUR(xi, yi, zi, j)
             if (j == i || !mps_gradient_takes(type[j], surface[j])) continue;
-            const REAL dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
+            const REAL dx = x[j] - xi, dy = y[j] - yi, dz = Z_OFFSET(z, j, zi);
             const REAL r2 = dx * dx + dy * dy + dz * dz;
             if (r2 < re2) mps_surface_pressure_add(&sum, KERNEL, reGradient, r2, dx, dy, dz, pi, p[j]);
         END_EACH_NEIGHBOUR
@@ -72,7 +72,7 @@ __kernel void fillRows(const int count, __global const REAL* x, __global const R
             continue;
         }
         if (!mps_has_pressure(type[j])) continue;
-        const REAL dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
+        const REAL dx = x[j] - xi, dy = y[j] - yi, dz = Z_OFFSET(z, j, zi);
         const REAL r2 = dx * dx + dy * dy + dz * dz;
         if (r2 >= re2) continue;
         const REAL a = mps_laplacian_entry(PRESSURE_LAPLACIAN, KERNEL, DIM, reLaplacian, coefficient, r2);
