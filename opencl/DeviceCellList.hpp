@@ -5,6 +5,7 @@
 // is the particle that goes to place k, and grid.cellStart the cell ranges
 // of the arrays once reordered.
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -44,7 +45,9 @@ class DeviceCellList {
                 cells[0],
                 cells[1],
                 cells[2],
-                program.buffer<cl_int>(cellCount_ + 1)};
+                program.buffer<cl_int>(cellCount_ + 1),
+                program.buffer<cl_int>(std::max<std::size_t>(1, program.nearCapacity ? count : 0)),
+                program.buffer<cl_int>(std::max<std::size_t>(1, count * program.nearCapacity))};
         order = program.buffer<cl_int>(count);
         key_ = program.buffer<cl_int>(count);
         perCell_ = program.buffer<cl_int>(cellCount_ + 1);

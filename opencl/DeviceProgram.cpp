@@ -40,11 +40,11 @@ Built& builtFor(const cl::Device& device, const std::vector<std::string>& source
     return programs.emplace(key, Built{context->second, program}).first->second;
 }
 
-// The -DROW_LANES=N of the build options (1 without it, as linalg.cl takes it).
-std::size_t lanesIn(const std::string& options) {
-    const std::string key = "-DROW_LANES=";
+// The N of -DNAME=N in the build options, `otherwise` without it.
+std::size_t defineIn(const std::string& options, const std::string& name, std::size_t otherwise) {
+    const std::string key = "-D" + name + "=";
     const std::size_t at = options.find(key);
-    return at == std::string::npos ? 1 : std::stoul(options.substr(at + key.size()));
+    return at == std::string::npos ? otherwise : std::stoul(options.substr(at + key.size()));
 }
 
 }  // namespace
@@ -54,7 +54,8 @@ DeviceProgram::DeviceProgram(const cl::Device& d, const std::vector<std::string>
     : device(d),
       workGroup(wg),
       partialPerItem(options.find("-DPARTIAL_PER_ITEM") != std::string::npos),
-      rowLanes(lanesIn(options)) {
+      rowLanes(defineIn(options, "ROW_LANES", 1)),  // linalg.cl's default
+      nearCapacity(defineIn(options, "NEAR_CAPACITY", 0)) {
     const Built& built = builtFor(d, sources, options, buildSeconds);
     context = built.context;
     program = built.program;

@@ -24,6 +24,7 @@ struct GridArgs {
     Real x, y, z, cellSize;
     cl_int nx, ny, nz;
     cl::Buffer cellStart;
+    cl::Buffer nearCount, nearList;  // numberDensity's lists on CPU devices (NEAR_CAPACITY of grid.cl)
 };
 
 class DeviceProgram {
@@ -82,6 +83,7 @@ class DeviceProgram {
     std::size_t workGroup;
     bool partialPerItem;      // built with PARTIAL_PER_ITEM, the layout for CPU devices (ProgramOptions.cpp)
     std::size_t rowLanes;     // work-items to a matrix row (ROW_LANES of the build options)
+    std::size_t nearCapacity; // NEAR_CAPACITY of the build options: 0, no lists of near particles
     double buildSeconds = 0;  // 0 where the program was already built in this process
 
   private:
@@ -96,6 +98,8 @@ class DeviceProgram {
         for (Real v : {g.x, g.y, g.z, g.cellSize}) k.setArg(index++, v);
         for (cl_int v : {g.nx, g.ny, g.nz}) k.setArg(index++, v);
         k.setArg(index++, g.cellStart);
+        k.setArg(index++, g.nearCount);
+        k.setArg(index++, g.nearList);
         return index;
     }
     static void setArgs(cl::Kernel&, cl_uint) {}

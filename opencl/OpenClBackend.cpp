@@ -211,7 +211,8 @@ void OpenClBackend<Real, Acc>::numberDensityAndSurface() {
     DeviceParticles<Real>& s = *particles_;
     program_.run("numberDensity", count_, n(), s.real[X], s.real[Y], s.real[Z], s.integer[TYPE], cells_->grid,
                  real(m.reNumberDensity), real(m.n0NumberDensity), real(m.beta),
-                 real(mps_asymmetry_threshold(m.alpha, m.F0)), s.real[N_STAR], s.integer[SURFACE]);
+                 real(mps_asymmetry_threshold(m.alpha, m.F0)), real(m.largestRadius()), s.real[N_STAR],
+                 s.integer[SURFACE]);
 }
 
 template <class Real, class Acc>

@@ -1,6 +1,7 @@
 #include "ProgramOptions.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 namespace mps {
@@ -14,6 +15,14 @@ std::size_t rowLanesFor(const cl::Device& device, int dimensions) {
 
 int cellReachFor(std::size_t rowLanes) { return rowLanes == 1 ? 2 : 1; }
 
+// Room for twice the particles of a lattice within the largest radius, and a few: a particle with more
+// walks the cells instead (grid.cl).
+int nearCapacityFor(const StepConstants& k) {
+    const double r = k.model.largestRadius() / k.model.spacing, pi = 3.14159265358979;
+    const double lattice = k.dimensions == 3 ? 4.0 / 3.0 * pi * r * r * r : pi * r * r;
+    return static_cast<int>(std::ceil(2 * lattice)) + 8;
+}
+
 std::string buildOptions(const StepConstants& k, const ProgramFeatures& f, bool isDouble, bool accDouble,
                          std::size_t workGroup, std::size_t rowLanes) {
     const MpsModel& m = k.model;
@@ -21,7 +30,8 @@ std::string buildOptions(const StepConstants& k, const ProgramFeatures& f, bool 
     o << "-cl-std=CL1.2 -DREAL=" << (isDouble ? "double" : "float") << " -DDIM=" << k.dimensions
       << " -DWORK_GROUP=" << workGroup << " -DROW_LANES=" << rowLanes
       << " -DCELL_REACH=" << cellReachFor(rowLanes);
-    if (rowLanes == 1) o << " -DPARTIAL_PER_ITEM";  // a CPU device: see linalg.cl
+    if (rowLanes == 1)  // a CPU device: see linalg.cl, and grid.cl for the lists
+        o << " -DPARTIAL_PER_ITEM -DNEAR_CAPACITY=" << nearCapacityFor(k);
     if (accDouble) o << " -DHAS_FP64";
     if (f.motion) o << " -DHAS_MOTION";
     if (m.viscous()) o << " -DHAS_VISCOSITY";

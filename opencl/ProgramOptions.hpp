@@ -21,6 +21,9 @@ std::size_t rowLanesFor(const cl::Device& device, int dimensions);
 // (tests/benchmarks/RESULTS.md).
 int cellReachFor(std::size_t rowLanes);
 
+// NEAR_CAPACITY of grid.cl on CPU devices: the particles listed near each one, at most.
+int nearCapacityFor(const StepConstants& k);
+
 // Precision, dimension and layout; the features the case uses (motion,
 // viscosity, collision); and for each model family its choice, from its
 // choice table: -D<family define>=<formula id>.

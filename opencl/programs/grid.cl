@@ -10,7 +10,9 @@
 
 #define GRID_PARAMS                                                                                        \
     const REAL gridX, const REAL gridY, const REAL gridZ, const REAL cellSize, const int nx, const int ny, \
-        const int nz, __global const int *cellStart
+        const int nz, __global const int *cellStart, __global int *nearCount, __global int *nearList
+/* GRID_PARAMS passed on to a function that takes them */
+#define GRID_ARGS gridX, gridY, gridZ, cellSize, nx, ny, nz, cellStart, nearCount, nearList
 
 MPS_INLINE int cellCoordinate(const REAL c, const REAL origin, const REAL cellSize, const int n) {
     const REAL f = floor((c - origin) / cellSize);
@@ -68,6 +70,49 @@ MPS_INLINE int cellKey(const REAL x, const REAL y, const REAL z, const REAL grid
     }                      \
     END_EACH_COLUMN_       \
     }
+/* clang-format on */
+
+/* The particles near each particle, on CPU devices (NEAR_CAPACITY > 0, ProgramOptions.cpp): numberDensity
+ * lists, for each particle i, those within the largest radius at nearList[i NEAR_CAPACITY ...], nearCount[i]
+ * of them, in the order FOR_EACH_NEIGHBOUR finds them. The walks after it at the same positions take them:
+ *   FOR_EACH_NEAR(i, px, py, pz, j) { ... } END_EACH_NEAR
+ * visits the same j in the same order as FOR_EACH_NEIGHBOUR(px, py, pz, j) does, less those beyond the
+ * largest radius (every walk's radius is at most that), so every sum is the same to the bit; it leaves out
+ * the cells' ranges and the half of their particles that lie farther (CELL_REACH 2 in 2D). A particle with
+ * more than NEAR_CAPACITY near (or every particle on GPUs, NEAR_CAPACITY 0) walks the cells: a single loop
+ * whose ranges are the list's or the cells' columns. */
+#ifndef NEAR_CAPACITY
+#define NEAR_CAPACITY 0
+#endif
+/* clang-format off */
+#if DIM == 3
+#define FOR_EACH_NEAR(i, px, py, pz, j)                                                                        \
+    {                                                                                                           \
+        const int listed_ = NEAR_CAPACITY > 0 && nearCount[i] <= NEAR_CAPACITY;                               \
+        const int cx_ = cellCoordinate(px, gridX, cellSize, nx), cy_ = cellCoordinate(py, gridY, cellSize, ny), \
+                  cz_ = cellCoordinate(pz, gridZ, cellSize, nz);                                               \
+        for (int ix_ = listed_ ? 0 : max(cx_ - CELL_REACH, 0); ix_ <= (listed_ ? 0 : min(cx_ + CELL_REACH, nx - 1)); ++ix_) \
+            for (int iy_ = listed_ ? 0 : max(cy_ - CELL_REACH, 0); iy_ <= (listed_ ? 0 : min(cy_ + CELL_REACH, ny - 1)); ++iy_) { \
+                const int first_ = COLUMN_START_(ix_, iy_) + max(cz_ - CELL_REACH, 0);                        \
+                const int last_ = COLUMN_START_(ix_, iy_) + min(cz_ + CELL_REACH, nz - 1);                    \
+                const int begin_ = listed_ ? (i) * NEAR_CAPACITY : cellStart[first_];                         \
+                const int end_ = listed_ ? (i) * NEAR_CAPACITY + nearCount[i] : cellStart[last_ + 1];         \
+                for (int m_ = begin_; m_ < end_; ++m_) {                                                        \
+                    const int j = listed_ ? nearList[m_] : m_;
+#define END_EACH_NEAR } } }
+#else
+#define FOR_EACH_NEAR(i, px, py, pz, j)                                                                        \
+    {                                                                                                           \
+        const int listed_ = NEAR_CAPACITY > 0 && nearCount[i] <= NEAR_CAPACITY;                               \
+        const int cx_ = cellCoordinate(px, gridX, cellSize, nx), cy_ = cellCoordinate(py, gridY, cellSize, ny); \
+        for (int ix_ = listed_ ? 0 : max(cx_ - CELL_REACH, 0); ix_ <= (listed_ ? 0 : min(cx_ + CELL_REACH, nx - 1)); ++ix_) { \
+            const int first_ = ix_ * ny + max(cy_ - CELL_REACH, 0), last_ = ix_ * ny + min(cy_ + CELL_REACH, ny - 1); \
+            const int begin_ = listed_ ? (i) * NEAR_CAPACITY : cellStart[first_];                             \
+            const int end_ = listed_ ? (i) * NEAR_CAPACITY + nearCount[i] : cellStart[last_ + 1];             \
+            for (int m_ = begin_; m_ < end_; ++m_) {                                                            \
+                const int j = listed_ ? nearList[m_] : m_;
+#define END_EACH_NEAR } } }
+#endif
 /* clang-format on */
 
 /* The offsets along z between particles, in the walks: in 2D the compiler

@@ -20,7 +20,7 @@ MPS_INLINE mps_acc matrixFreeRowTimes(const int i, __global const REAL* x, __glo
     if (!equationRow[i]) return diagonal * v[i];
     const REAL xi = x[i], yi = y[i], zi = z[i], re2 = reLaplacian * reLaplacian;
     mps_acc sum = 0;
-    FOR_EACH_NEIGHBOUR(xi, yi, zi, j)
+    FOR_EACH_NEAR(i, xi, yi, zi, j)
         if (j == i) {
             sum += diagonal * v[i];
             continue;
@@ -31,7 +31,7 @@ MPS_INLINE mps_acc matrixFreeRowTimes(const int i, __global const REAL* x, __glo
         if (r2 >= re2) continue;
         const REAL a = mps_laplacian_entry(PRESSURE_LAPLACIAN, KERNEL, DIM, reLaplacian, coefficient, r2);
         sum += (mps_acc)(-a) * v[j];
-    END_EACH_NEIGHBOUR
+    END_EACH_NEAR
     return sum;
 }
 
@@ -46,8 +46,7 @@ __kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1))) void multiplyMa
     const int i = get_global_id(0);
     mps_acc ay = 0, yy = 0;
     if (i < count) {
-        const mps_acc yi = matrixFreeRowTimes(i, x, y, z, type, surface, gridX, gridY, gridZ, cellSize, nx, ny,
-                                              nz, cellStart, reLaplacian, coefficient, equationRow, diagonalAt,
+        const mps_acc yi = matrixFreeRowTimes(i, x, y, z, type, surface, GRID_ARGS, reLaplacian, coefficient, equationRow, diagonalAt,
                                               value, in);
         out[i] = yi;
         ay = a[i] * yi;
@@ -67,8 +66,7 @@ __kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1))) void residualMa
     const int i = get_global_id(0);
     mps_acc rr = 0, bb = 0;
     if (i < count) {
-        const mps_acc ri = b[i] - matrixFreeRowTimes(i, x, y, z, type, surface, gridX, gridY, gridZ, cellSize,
-                                                     nx, ny, nz, cellStart, reLaplacian, coefficient,
+        const mps_acc ri = b[i] - matrixFreeRowTimes(i, x, y, z, type, surface, GRID_ARGS, reLaplacian, coefficient,
                                                      equationRow, diagonalAt, value, v);
         r[i] = ri;
         rr = ri * ri;

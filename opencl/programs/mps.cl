@@ -151,18 +151,27 @@ __kernel void numberDensity(const int count, __global const REAL* x, __global co
                             __global const REAL* z, __global const int* type, GRID_PARAMS, const REAL re,
                             const REAL n0, const REAL beta,
                             const REAL asymmetryThreshold, /* mps_asymmetry_threshold */
-                            __global REAL* nStar, __global int* surface) {
+                            const REAL largestRadius, __global REAL* nStar, __global int* surface) {
     const int i = get_global_id(0);
     if (i >= count) return;
-    const REAL xi = x[i], yi = y[i], zi = z[i], re2 = re * re;
+    const REAL xi = x[i], yi = y[i], zi = z[i], re2 = re * re, near2 = largestRadius * largestRadius;
     mps_density_sum sum = {0, {0, 0, 0}};
+    int nearby = 0; /* the list of the particles near i (grid.cl), i itself included */
     FOR_EACH_NEIGHBOUR(xi, yi, zi, j)
-        if (j == i) continue;
         const REAL dx = xi - x[j], dy = yi - y[j], dz = -Z_OFFSET(z, j, zi);
         const REAL r2 = dx * dx + dy * dy + dz * dz;
-        if (r2 >= re2) continue;
+#if NEAR_CAPACITY > 0
+        if (r2 < near2) {
+            if (nearby < NEAR_CAPACITY) nearList[i * NEAR_CAPACITY + nearby] = j;
+            ++nearby;
+        }
+#endif
+        if (j == i || r2 >= re2) continue;
         mps_density_add(&sum, KERNEL, re, r2, dx, dy, dz);
     END_EACH_NEIGHBOUR
+#if NEAR_CAPACITY > 0
+    nearCount[i] = nearby;
+#endif
     nStar[i] = (REAL)sum.n;
     surface[i] = mps_on_surface(SURFACE_DETECTION, type[i], sum, DIM, n0, beta, asymmetryThreshold) ? 1 : 0;
 }
@@ -196,7 +205,7 @@ __kernel void pressureSource(const int count, __global const REAL* x, __global c
         const REAL re = rate ? reNumberDensity : reGradient;
         const REAL re2 = (divergence || rate) ? re * re : 0;
         const REAL rowRe2 = inEquation ? reLaplacian * reLaplacian : 0;
-        FOR_EACH_NEIGHBOUR(xi, yi, zi, j)
+        FOR_EACH_NEAR(i, xi, yi, zi, j)
             if (j == i) continue;
             const REAL dx = x[j] - xi, dy = y[j] - yi, dz = Z_OFFSET(z, j, zi);
             const REAL r2 = dx * dx + dy * dy + dz * dz;
@@ -206,7 +215,7 @@ __kernel void pressureSource(const int count, __global const REAL* x, __global c
                 mps_density_rate_add(&sum, KERNEL, re, r2, dx, dy, dz, u[j] - ui, v[j] - vi, w[j] - wi);
             else
                 mps_divergence_add(&sum, KERNEL, re, r2, dx, dy, dz, u[j] - ui, v[j] - vi, w[j] - wi);
-        END_EACH_NEIGHBOUR
+        END_EACH_NEAR
     }
     source[i] = mps_pressure_source(PRESSURE_SOURCE, type[i], nStar[i], n0, densityFactor, divergenceFactor,
                                     gamma, divergence ? mps_velocity_divergence(gradientScale, sum) : 0,
@@ -237,7 +246,7 @@ __kernel void correctByPressure(const int count, __global const REAL* x, __globa
         REAL reference = mps_gradient_reference(PRESSURE_GRADIENT, p[i]);
         mps_gradient_sums sums = {{0, 0, 0}, {0, 0, 0}}; /* one walk: p_min is taken at its end */
         mps_acc correction[6] = {0, 0, 0, 0, 0, 0};
-        FOR_EACH_NEIGHBOUR(xi, yi, zi, j)
+        FOR_EACH_NEAR(i, xi, yi, zi, j)
             if (j == i || !mps_gradient_takes(type[j], surface[j])) continue;
             const REAL dx = x[j] - xi, dy = y[j] - yi, dz = Z_OFFSET(z, j, zi);
             const REAL r2 = dx * dx + dy * dy + dz * dz;
@@ -246,7 +255,7 @@ __kernel void correctByPressure(const int count, __global const REAL* x, __globa
             mps_gradient_sums_add(&sums, KERNEL, reGradient, r2, dx, dy, dz, p[j]);
             if (mps_gradient_is_corrected(PRESSURE_GRADIENT))
                 mps_correction_add(correction, KERNEL, reGradient, r2, dx, dy, dz);
-        END_EACH_NEIGHBOUR
+        END_EACH_NEAR
         mps_acc sum[3];
         mps_gradient_difference(&sums, reference, sum);
         REAL gradient[3];

@@ -20,12 +20,12 @@ __kernel void surfacePressure(const int count, __global const REAL* x, __global 
     if (surface[i] && type[i] == MPS_FLUID) {
         const REAL xi = x[i], yi = y[i], zi = z[i], pi = p[i], re2 = reGradient * reGradient;
         mps_surface_sum sum = mps_surface_sum_zero();
-        FOR_EACH_NEIGHBOUR(xi, yi, zi, j)
+        FOR_EACH_NEAR(i, xi, yi, zi, j)
             if (j == i || !mps_gradient_takes(type[j], surface[j])) continue;
             const REAL dx = x[j] - xi, dy = y[j] - yi, dz = Z_OFFSET(z, j, zi);
             const REAL r2 = dx * dx + dy * dy + dz * dz;
             if (r2 < re2) mps_surface_pressure_add(&sum, KERNEL, reGradient, r2, dx, dy, dz, pi, p[j]);
-        END_EACH_NEIGHBOUR
+        END_EACH_NEAR
         v = mps_surface_pressure(type[i], DIM, distance, sum);
     }
     value[i] = v;
@@ -66,7 +66,7 @@ __kernel void fillRows(const int count, __global const REAL* x, __global const R
     const REAL xi = x[i], yi = y[i], zi = z[i], re2 = reLaplacian * reLaplacian;
     mps_acc diagonal = 0, known = 0; /* known: sum of c w_ij p_s,j over the surface neighbours */
     int diagonalEntry = -1;
-    FOR_EACH_NEIGHBOUR(xi, yi, zi, j)
+    FOR_EACH_NEAR(i, xi, yi, zi, j)
         if (j == i) {
             diagonalEntry = e++;
             continue;
@@ -85,7 +85,7 @@ __kernel void fillRows(const int count, __global const REAL* x, __global const R
         else
             known += a * surfaceValue[j];
 #endif
-    END_EACH_NEIGHBOUR
+    END_EACH_NEAR
     column[diagonalEntry] = i;
     diagonalAt[i] = diagonalEntry;
     equationRow[i] = 1;

@@ -16,6 +16,7 @@
 #include "formulas/Multigrid.h"
 #include "OnDevice.hpp"
 #include "OpenClDevices.hpp"
+#include "ProgramOptions.hpp"
 #include "TestCase.hpp"
 #include "mps/PressureSolver.hpp"
 #include "mps/ReferenceBackend.hpp"
@@ -223,6 +224,36 @@ TEST(OpenClBackend, DamBreakStepsMatchTheReferenceInDouble) {
 TEST(OpenClBackend, HydrostaticStepsMatchTheReferenceInDouble) {
     const Difference d =
         runBoth(solvedTo(1e-8, CaseSetup(tutorial("hydrostaticTank2D"))), 40, 2e-4, "double");
+    EXPECT_LT(d.position, 1e-9);
+    EXPECT_LT(d.velocity, 1e-6);
+    EXPECT_LT(d.pressure, 1e-5);
+}
+
+// On CPU devices the walks after the number density take the particles near each one from a list of at most
+// NEAR_CAPACITY (grid.cl); one with more walks the cells. Here a disc of the still tank is squeezed to half
+// its radius, so that the particles in its middle have about four times the lattice's neighbours, and the
+// steps must still match the reference's as the tank's own do.
+TEST(OpenClBackend, ParticlesWithMoreNeighboursThanTheListHoldsWalkTheCells) {
+    CaseSetup s = solvedTo(1e-8, CaseSetup(tutorial("hydrostaticTank2D")));
+    const double l0 = s.k.model.spacing, cx = 0.2, cy = 0.1, radius = 8 * l0;
+    for (std::size_t i = 0; i < s.particles.size(); ++i) {
+        const double dx = s.particles.x[i] - cx, dy = s.particles.y[i] - cy;
+        if (s.particles.type[i] == static_cast<int>(ParticleType::Fluid) && std::hypot(dx, dy) < radius) {
+            s.particles.x[i] = cx + 0.5 * dx;
+            s.particles.y[i] = cy + 0.5 * dy;
+        }
+    }
+    const double reach = s.k.model.largestRadius();
+    int over = 0;
+    for (std::size_t i = 0; i < s.particles.size(); ++i) {
+        int near = 0;
+        for (std::size_t j = 0; j < s.particles.size(); ++j)
+            near += std::hypot(s.particles.x[j] - s.particles.x[i], s.particles.y[j] - s.particles.y[i]) < reach;
+        over += near > nearCapacityFor(s.k);
+    }
+    std::printf("%d particles with more than %d near\n", over, nearCapacityFor(s.k));
+    EXPECT_GT(over, 20);
+    const Difference d = runBoth(s, 3, 1e-5, "double");
     EXPECT_LT(d.position, 1e-9);
     EXPECT_LT(d.velocity, 1e-6);
     EXPECT_LT(d.pressure, 1e-5);
