@@ -39,9 +39,10 @@ MPS_INLINE void mps_density_add(mps_density_sum* sum, int kernelType, mps_real r
     const mps_real r = sqrt(r2), w = mps_weight(kernelType, r, re);
     sum->n += w;
     if (r > 0) {
-        sum->F[0] += dx / r * w;
-        sum->F[1] += dy / r * w;
-        sum->F[2] += dz / r * w;
+        const mps_real wr = w / r; /* one division for the three components */
+        sum->F[0] += dx * wr;
+        sum->F[1] += dy * wr;
+        sum->F[2] += dz * wr;
     }
 }
 
