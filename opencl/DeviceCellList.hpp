@@ -47,7 +47,8 @@ class DeviceCellList {
                 cells[2],
                 program.buffer<cl_int>(cellCount_ + 1),
                 program.buffer<cl_int>(std::max<std::size_t>(1, program.nearCapacity ? count : 0)),
-                program.buffer<cl_int>(std::max<std::size_t>(1, count * program.nearCapacity))};
+                program.buffer<cl_int>(std::max<std::size_t>(
+                    1, (count + program.nearBlock - 1) / program.nearBlock * program.nearBlock * program.nearCapacity))};
         order = program.buffer<cl_int>(count);
         key_ = program.buffer<cl_int>(count);
         perCell_ = program.buffer<cl_int>(cellCount_ + 1);

@@ -55,7 +55,8 @@ DeviceProgram::DeviceProgram(const cl::Device& d, const std::vector<std::string>
       workGroup(wg),
       partialPerItem(options.find("-DPARTIAL_PER_ITEM") != std::string::npos),
       rowLanes(defineIn(options, "ROW_LANES", 1)),  // linalg.cl's default
-      nearCapacity(defineIn(options, "NEAR_CAPACITY", 0)) {
+      nearCapacity(defineIn(options, "NEAR_CAPACITY", 0)),
+      nearBlock(defineIn(options, "NEAR_BLOCK", 1)) {  // grid.cl's defaults
     const Built& built = builtFor(d, sources, options, buildSeconds);
     context = built.context;
     program = built.program;

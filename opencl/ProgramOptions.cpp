@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 
 namespace mps {
@@ -14,6 +15,12 @@ std::size_t rowLanesFor(const cl::Device& device, int dimensions) {
 }
 
 int cellReachFor(std::size_t rowLanes) { return rowLanes == 1 ? 2 : 1; }
+
+// On GPUs the lists are off until measured there: CLMPS_NEAR_LISTS=1 turns them on, for the benchmarks.
+bool nearListsOnGpus() {
+    const char* value = std::getenv("CLMPS_NEAR_LISTS");
+    return value != nullptr && std::string(value) != "0";
+}
 
 // Room for twice the particles of a lattice within the largest radius, and a few: a particle with more
 // walks the cells instead (grid.cl).
@@ -32,6 +39,8 @@ std::string buildOptions(const StepConstants& k, const ProgramFeatures& f, bool 
       << " -DCELL_REACH=" << cellReachFor(rowLanes);
     if (rowLanes == 1)  // a CPU device: see linalg.cl, and grid.cl for the lists
         o << " -DPARTIAL_PER_ITEM -DNEAR_CAPACITY=" << nearCapacityFor(k);
+    else if (nearListsOnGpus())
+        o << " -DNEAR_CAPACITY=" << nearCapacityFor(k) << " -DNEAR_BLOCK=32";
     if (accDouble) o << " -DHAS_FP64";
     if (f.motion) o << " -DHAS_MOTION";
     if (m.viscous()) o << " -DHAS_VISCOSITY";

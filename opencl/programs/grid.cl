@@ -72,18 +72,25 @@ MPS_INLINE int cellKey(const REAL x, const REAL y, const REAL z, const REAL grid
     }
 /* clang-format on */
 
-/* The particles near each particle, on CPU devices (NEAR_CAPACITY > 0, ProgramOptions.cpp): numberDensity
- * lists, for each particle i, those within the largest radius at nearList[i NEAR_CAPACITY ...], nearCount[i]
- * of them, in the order FOR_EACH_NEIGHBOUR finds them. The walks after it at the same positions take them:
+/* The particles near each particle (NEAR_CAPACITY > 0: CPU devices, and GPUs where asked, ProgramOptions.cpp):
+ * numberDensity lists, for each particle i, those within the largest radius, nearCount[i] of them, the s-th at
+ * nearList[NEAR_AT(i, s)], in the order FOR_EACH_NEIGHBOUR finds them. The walks after it at the same positions
+ * take them:
  *   FOR_EACH_NEAR(i, px, py, pz, j) { ... } END_EACH_NEAR
  * visits the same j in the same order as FOR_EACH_NEIGHBOUR(px, py, pz, j) does, less those beyond the
  * largest radius (every walk's radius is at most that), so every sum is the same to the bit; it leaves out
- * the cells' ranges and the half of their particles that lie farther (CELL_REACH 2 in 2D). A particle with
- * more than NEAR_CAPACITY near (or every particle on GPUs, NEAR_CAPACITY 0) walks the cells: a single loop
- * whose ranges are the list's or the cells' columns. */
+ * the cells' ranges and the candidates that lie farther (half of them with CELL_REACH 2 in 2D, nine in ten
+ * with CELL_REACH 1 in 3D). A particle with more than NEAR_CAPACITY near (every particle where
+ * NEAR_CAPACITY is 0) walks the cells: one loop, whose ranges are the list's or the cells' columns. The lists
+ * lie in blocks of NEAR_BLOCK particles, slot by slot (1 on CPU devices, a particle's list in one run; a
+ * warp's worth on GPUs, so that neighbouring work-items read neighbouring words). */
 #ifndef NEAR_CAPACITY
 #define NEAR_CAPACITY 0
 #endif
+#ifndef NEAR_BLOCK
+#define NEAR_BLOCK 1
+#endif
+#define NEAR_AT(i, s) ((((i) / NEAR_BLOCK) * NEAR_CAPACITY + (s)) * NEAR_BLOCK + (i) % NEAR_BLOCK)
 /* clang-format off */
 #if DIM == 3
 #define FOR_EACH_NEAR(i, px, py, pz, j)                                                                        \
@@ -95,9 +102,9 @@ MPS_INLINE int cellKey(const REAL x, const REAL y, const REAL z, const REAL grid
             for (int iy_ = listed_ ? 0 : max(cy_ - CELL_REACH, 0); iy_ <= (listed_ ? 0 : min(cy_ + CELL_REACH, ny - 1)); ++iy_) { \
                 const int first_ = COLUMN_START_(ix_, iy_) + max(cz_ - CELL_REACH, 0);                        \
                 const int last_ = COLUMN_START_(ix_, iy_) + min(cz_ + CELL_REACH, nz - 1);                    \
-                const int begin_ = listed_ ? (i) * NEAR_CAPACITY : cellStart[first_];                         \
-                const int end_ = listed_ ? (i) * NEAR_CAPACITY + nearCount[i] : cellStart[last_ + 1];         \
-                for (int m_ = begin_; m_ < end_; ++m_) {                                                        \
+                const int begin_ = listed_ ? NEAR_AT(i, 0) : cellStart[first_];                               \
+                const int end_ = listed_ ? NEAR_AT(i, nearCount[i]) : cellStart[last_ + 1];                  \
+                for (int m_ = begin_; m_ < end_; m_ += listed_ ? NEAR_BLOCK : 1) {                            \
                     const int j = listed_ ? nearList[m_] : m_;
 #define END_EACH_NEAR } } }
 #else
@@ -107,9 +114,9 @@ MPS_INLINE int cellKey(const REAL x, const REAL y, const REAL z, const REAL grid
         const int cx_ = cellCoordinate(px, gridX, cellSize, nx), cy_ = cellCoordinate(py, gridY, cellSize, ny); \
         for (int ix_ = listed_ ? 0 : max(cx_ - CELL_REACH, 0); ix_ <= (listed_ ? 0 : min(cx_ + CELL_REACH, nx - 1)); ++ix_) { \
             const int first_ = ix_ * ny + max(cy_ - CELL_REACH, 0), last_ = ix_ * ny + min(cy_ + CELL_REACH, ny - 1); \
-            const int begin_ = listed_ ? (i) * NEAR_CAPACITY : cellStart[first_];                             \
-            const int end_ = listed_ ? (i) * NEAR_CAPACITY + nearCount[i] : cellStart[last_ + 1];             \
-            for (int m_ = begin_; m_ < end_; ++m_) {                                                            \
+            const int begin_ = listed_ ? NEAR_AT(i, 0) : cellStart[first_];                                   \
+            const int end_ = listed_ ? NEAR_AT(i, nearCount[i]) : cellStart[last_ + 1];                      \
+            for (int m_ = begin_; m_ < end_; m_ += listed_ ? NEAR_BLOCK : 1) {                                \
                 const int j = listed_ ? nearList[m_] : m_;
 #define END_EACH_NEAR } } }
 #endif

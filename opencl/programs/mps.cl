@@ -162,7 +162,7 @@ __kernel void numberDensity(const int count, __global const REAL* x, __global co
         const REAL r2 = dx * dx + dy * dy + dz * dz;
 #if NEAR_CAPACITY > 0
         if (r2 < near2) {
-            if (nearby < NEAR_CAPACITY) nearList[i * NEAR_CAPACITY + nearby] = j;
+            if (nearby < NEAR_CAPACITY) nearList[NEAR_AT(i, nearby)] = j;
             ++nearby;
         }
 #endif
