@@ -39,18 +39,21 @@ MPS_INLINE int cellKey(const REAL x, const REAL y, const REAL z, const REAL grid
 #define CELL_REACH 1
 #endif
 /* clang-format off: the loop macros are laid out by hand */
+/* The columns' loops run from c - reach to c + reach within the grid, or once (at 0) where `once`. */
+#define COLUMN_FROM_(c, reach, once) ((once) ? 0 : max((c) - (reach), 0))
+#define COLUMN_TO_(c, reach, n, once) ((once) ? 0 : min((c) + (reach), (n) - 1))
 #if DIM == 3
 #define COLUMN_START_(ix, iy) (((ix)*ny + (iy)) * nz)
-#define FOR_EACH_COLUMN_(cx, cy, cz, reach, first, last)                            \
-    for (int ix_ = max(cx - (reach), 0); ix_ <= min(cx + (reach), nx - 1); ++ix_)       \
-        for (int iy_ = max(cy - (reach), 0); iy_ <= min(cy + (reach), ny - 1); ++iy_) { \
-            const int first = COLUMN_START_(ix_, iy_) + max(cz - (reach), 0);           \
+#define FOR_EACH_COLUMN_(cx, cy, cz, reach, once, first, last)                                          \
+    for (int ix_ = COLUMN_FROM_(cx, reach, once); ix_ <= COLUMN_TO_(cx, reach, nx, once); ++ix_)          \
+        for (int iy_ = COLUMN_FROM_(cy, reach, once); iy_ <= COLUMN_TO_(cy, reach, ny, once); ++iy_) {    \
+            const int first = COLUMN_START_(ix_, iy_) + max(cz - (reach), 0);                             \
             const int last = COLUMN_START_(ix_, iy_) + min(cz + (reach), nz - 1);
 #define END_EACH_COLUMN_ }
 #else
-#define FOR_EACH_COLUMN_(cx, cy, cz, reach, first, last)                        \
-    for (int ix_ = max(cx - (reach), 0); ix_ <= min(cx + (reach), nx - 1); ++ix_) { \
-        const int first = ix_ * ny + max(cy - (reach), 0);                          \
+#define FOR_EACH_COLUMN_(cx, cy, cz, reach, once, first, last)                                      \
+    for (int ix_ = COLUMN_FROM_(cx, reach, once); ix_ <= COLUMN_TO_(cx, reach, nx, once); ++ix_) {    \
+        const int first = ix_ * ny + max(cy - (reach), 0);                                            \
         const int last = ix_ * ny + min(cy + (reach), ny - 1);
 #define END_EACH_COLUMN_ }
 #endif
@@ -63,7 +66,7 @@ MPS_INLINE int cellKey(const REAL x, const REAL y, const REAL z, const REAL grid
         const int cx_ = cellCoordinate(px, gridX, cellSize, nx); \
         const int cy_ = cellCoordinate(py, gridY, cellSize, ny); \
         const int cz_ = cellCoordinate(pz, gridZ, cellSize, nz); \
-        FOR_EACH_COLUMN_(cx_, cy_, cz_, reach, first_, last_)    \
+        FOR_EACH_COLUMN_(cx_, cy_, cz_, reach, 0, first_, last_) \
         const int end_ = cellStart[last_ + 1];                   \
         for (int j = cellStart[first_]; j < end_; ++j) {
 #define END_EACH_NEIGHBOUR \
@@ -92,34 +95,21 @@ MPS_INLINE int cellKey(const REAL x, const REAL y, const REAL z, const REAL grid
 #endif
 #define NEAR_AT(i, s) ((((i) / NEAR_BLOCK) * NEAR_CAPACITY + (s)) * NEAR_BLOCK + (i) % NEAR_BLOCK)
 /* clang-format off */
-#if DIM == 3
-#define FOR_EACH_NEAR(i, px, py, pz, j)                                                                        \
-    {                                                                                                           \
-        const int listed_ = NEAR_CAPACITY > 0 && nearCount[i] <= NEAR_CAPACITY;                               \
-        const int cx_ = cellCoordinate(px, gridX, cellSize, nx), cy_ = cellCoordinate(py, gridY, cellSize, ny), \
-                  cz_ = cellCoordinate(pz, gridZ, cellSize, nz);                                               \
-        for (int ix_ = listed_ ? 0 : max(cx_ - CELL_REACH, 0); ix_ <= (listed_ ? 0 : min(cx_ + CELL_REACH, nx - 1)); ++ix_) \
-            for (int iy_ = listed_ ? 0 : max(cy_ - CELL_REACH, 0); iy_ <= (listed_ ? 0 : min(cy_ + CELL_REACH, ny - 1)); ++iy_) { \
-                const int first_ = COLUMN_START_(ix_, iy_) + max(cz_ - CELL_REACH, 0);                        \
-                const int last_ = COLUMN_START_(ix_, iy_) + min(cz_ + CELL_REACH, nz - 1);                    \
-                const int begin_ = listed_ ? NEAR_AT(i, 0) : cellStart[first_];                               \
-                const int end_ = listed_ ? NEAR_AT(i, nearCount[i]) : cellStart[last_ + 1];                  \
-                for (int m_ = begin_; m_ < end_; m_ += listed_ ? NEAR_BLOCK : 1) {                            \
-                    const int j = listed_ ? nearList[m_] : m_;
-#define END_EACH_NEAR } } }
-#else
-#define FOR_EACH_NEAR(i, px, py, pz, j)                                                                        \
-    {                                                                                                           \
-        const int listed_ = NEAR_CAPACITY > 0 && nearCount[i] <= NEAR_CAPACITY;                               \
-        const int cx_ = cellCoordinate(px, gridX, cellSize, nx), cy_ = cellCoordinate(py, gridY, cellSize, ny); \
-        for (int ix_ = listed_ ? 0 : max(cx_ - CELL_REACH, 0); ix_ <= (listed_ ? 0 : min(cx_ + CELL_REACH, nx - 1)); ++ix_) { \
-            const int first_ = ix_ * ny + max(cy_ - CELL_REACH, 0), last_ = ix_ * ny + min(cy_ + CELL_REACH, ny - 1); \
-            const int begin_ = listed_ ? NEAR_AT(i, 0) : cellStart[first_];                                   \
-            const int end_ = listed_ ? NEAR_AT(i, nearCount[i]) : cellStart[last_ + 1];                      \
-            for (int m_ = begin_; m_ < end_; m_ += listed_ ? NEAR_BLOCK : 1) {                                \
-                const int j = listed_ ? nearList[m_] : m_;
-#define END_EACH_NEAR } } }
-#endif
+#define FOR_EACH_NEAR(i, px, py, pz, j)                                                                   \
+    {                                                                                                      \
+        const int listed_ = NEAR_CAPACITY > 0 && nearCount[i] <= NEAR_CAPACITY;                          \
+        const int cx_ = cellCoordinate(px, gridX, cellSize, nx);                                         \
+        const int cy_ = cellCoordinate(py, gridY, cellSize, ny);                                         \
+        const int cz_ = cellCoordinate(pz, gridZ, cellSize, nz);                                         \
+        FOR_EACH_COLUMN_(cx_, cy_, cz_, CELL_REACH, listed_, first_, last_)                              \
+        const int begin_ = listed_ ? NEAR_AT(i, 0) : cellStart[first_];                                   \
+        const int end_ = listed_ ? NEAR_AT(i, nearCount[i]) : cellStart[last_ + 1];                      \
+        for (int m_ = begin_; m_ < end_; m_ += listed_ ? NEAR_BLOCK : 1) {                                \
+            const int j = listed_ ? nearList[m_] : m_;
+#define END_EACH_NEAR \
+    }                 \
+    END_EACH_COLUMN_  \
+    }
 /* clang-format on */
 
 /* The offsets along z between particles, in the walks: in 2D the compiler
