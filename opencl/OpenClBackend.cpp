@@ -13,6 +13,8 @@
 
 #include <algorithm>
 #include <climits>
+#include <cmath>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 
@@ -64,6 +66,7 @@ class OpenClBackend : public Backend {
     void setState(const Particles& s) override {
         const StepConstants& k = constants();
         count_ = s.size();
+        largestSpeed_ = std::numeric_limits<double>::infinity();  // unknown until a step is checked
         particles_.emplace(program_, s, features_.motion);
         cells_.emplace(program_, count_, k.domainMin, k.domainMax, k.model.largestRadius(),
                        cellReachFor(rowLanes_), k.dimensions);
@@ -143,6 +146,8 @@ class OpenClBackend : public Backend {
     std::vector<Real> motionHost_, solidsHost_;
     cl::Buffer solids_;
     std::vector<Real> speeds_;  // checkStep's results, read back every step
+    double largestSpeed_ = std::numeric_limits<double>::infinity();  // the fluid's, at the last check
+    double moved_ = std::numeric_limits<double>::infinity();  // a bound on the explicit step's displacements
     std::vector<cl_int> bads_, losts_;
 };
 
@@ -174,14 +179,26 @@ void OpenClBackend<Real, Acc>::predict(double dt, const std::vector<MotionState>
                      s.next[Y], s.next[Z], s.next[U], s.next[V], s.next[W]);
     }
     s.takeNextMotion();
+    // How far the explicit step moved a particle at most: the fluid by dt |u + dt (g + viscosity)|, which the
+    // last step's largest speed and gravity bound (twice, for the viscous term and rounding), a wall with its motion.
+    double fastest = largestSpeed_ + dt * std::hypot(k.gravity[0], k.gravity[1], k.gravity[2]);
+    for (const MotionState& ms : motions)
+        fastest = std::max(fastest, std::hypot(ms.velocity[0], ms.velocity[1], ms.velocity[2]));
+    moved_ = 2 * dt * fastest;
 }
 
+// The collision walks the cells within its distance of each particle (mps.cl). They hold every pair closer than
+// that at the new positions while no particle has moved farther than the cells' slack, reach x cellSize -
+// distance, since the step's sort (at a Courant number of 0.2, a fifth of a spacing against 1.25 spacings on
+// CPU devices and 3 on GPUs): then the sort before it is left out, else it is made.
 template <class Real, class Acc>
 void OpenClBackend<Real, Acc>::collide(double dt) {
     if (count_ == 0) return;
     const MpsModel& m = constants().model;
     DeviceParticles<Real>& s = *particles_;
-    s.sortByCell(*cells_);
+    const Real distance = real(m.collisionDistance), cellSize = cells_->grid.cellSize;
+    const int reach = std::clamp(static_cast<int>(std::ceil(distance / cellSize)), 1, cellReachFor(rowLanes_));
+    if (!(m.collisionDistance + moved_ <= reach * static_cast<double>(cellSize))) s.sortByCell(*cells_);
     program_.run("collide", count_, n(), s.real[X], s.real[Y], s.real[Z], s.real[U], s.real[V], s.real[W],
                  s.integer[TYPE], cells_->grid, real(m.collisionDistance),
                  real(mps_collision_mass_share(m.collisionCoefficient)), du_[0], du_[1], du_[2]);
@@ -267,6 +284,7 @@ StepReport OpenClBackend<Real, Acc>::checkParticles() {
     program_.queue.enqueueReadBuffer(groupLost_, CL_FALSE, 0, groups_ * sizeof(cl_int), losts_.data());
     program_.queue.finish();  // one wait for all three
     report.maxFluidSpeed = *std::max_element(speeds_.begin(), speeds_.end());
+    largestSpeed_ = std::isfinite(report.maxFluidSpeed) ? report.maxFluidSpeed : std::numeric_limits<double>::infinity();
     const cl_int bad = *std::min_element(bads_.begin(), bads_.end());
     const cl_int lost = *std::min_element(losts_.begin(), losts_.end());
     report.badParticle = bad == INT_MAX ? -1 : bad;

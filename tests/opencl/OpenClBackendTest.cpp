@@ -229,6 +229,43 @@ TEST(OpenClBackend, HydrostaticStepsMatchTheReferenceInDouble) {
     EXPECT_LT(d.pressure, 1e-5);
 }
 
+// The collision walks the cells sorted at the step's start while no particle can have moved farther than their
+// slack (OpenClBackend::collide): two particles of the still tank sent at each other at 4 m/s, so that they
+// close within the collision distance at the third step, collide on the device as on the reference.
+TEST(OpenClBackend, ParticlesThatMovedSinceTheSortStillCollide) {
+    CaseSetup s = solvedTo(1e-8, CaseSetup(tutorial("hydrostaticTank2D")));
+    const double l0 = s.k.model.spacing, dt = 2e-4;
+    std::size_t a = 0, b = 0;
+    double best = 1e300;
+    for (std::size_t i = 0; i < s.particles.size(); ++i) {  // a fluid particle near (0.2, 0.1), and its right one
+        const double d = std::hypot(s.particles.x[i] - 0.2, s.particles.y[i] - 0.1);
+        if (s.particles.type[i] == static_cast<int>(ParticleType::Fluid) && d < best) best = d, a = i;
+    }
+    for (std::size_t i = 0; i < s.particles.size(); ++i)
+        if (std::fabs(s.particles.x[i] - s.particles.x[a] - l0) < 1e-9 && std::fabs(s.particles.y[i] - s.particles.y[a]) < 1e-9)
+            b = i;
+    ASSERT_NE(b, 0u);
+    s.particles.x[b] = s.particles.x[a] + 0.95 * l0;
+    s.particles.u[a] = 2;
+    s.particles.u[b] = -2;
+    const double closing = 4 * dt / l0, distance = s.k.model.collisionDistance / l0;
+    ASSERT_LT(0.95 - 3 * closing, distance);  // within it at the third step,
+    ASSERT_GT(0.95 - 2 * closing, distance);  // not before
+    const Difference d = runBoth(s, 4, dt, "double");
+    EXPECT_LT(d.position, 1e-9);
+    EXPECT_LT(d.velocity, 1e-6);
+    EXPECT_LT(d.pressure, 1e-5);
+    // A particle at 40 m/s moves 1.6 spacings a step, past the slack: the sort is made, and the particles it
+    // runs into see it (without the sort they would look for it in the cell it left).
+    s.particles.u[b] = 0;
+    s.particles.x[b] = s.particles.x[a] + l0;
+    s.particles.u[a] = 40;
+    // (The two backends' solves part at 4.5e-6 l0 in this violent start; without the sort they part at 12 l0.)
+    const Difference fast = runBoth(s, 3, dt, "double");
+    EXPECT_LT(fast.position, 1e-4);
+    EXPECT_LT(fast.velocity, 1e-5);
+}
+
 // On CPU devices the walks after the number density take the particles near each one from a list of at most
 // NEAR_CAPACITY (grid.cl); one with more walks the cells. Here a disc of the still tank is squeezed to half
 // its radius, so that the particles in its middle have about four times the lattice's neighbours, and the
