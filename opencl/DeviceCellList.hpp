@@ -47,8 +47,8 @@ class DeviceCellList {
                 cells[2],
                 program.buffer<cl_int>(cellCount_ + 1),
                 program.buffer<cl_int>(std::max<std::size_t>(1, program.nearCapacity ? count : 0)),
-                program.buffer<cl_int>(std::max<std::size_t>(
-                    1, (count + program.nearBlock - 1) / program.nearBlock * program.nearBlock * program.nearCapacity))};
+                program.buffer<cl_int>(std::max<std::size_t>(1, listsNear(program, count) ? listSize(program, count) : 0))};
+        listNear = listsNear(program, count);
         order = program.buffer<cl_int>(count);
         key_ = program.buffer<cl_int>(count);
         perCell_ = program.buffer<cl_int>(cellCount_ + 1);
@@ -70,6 +70,17 @@ class DeviceCellList {
     }
 
     std::size_t cellCount() const { return cellCount_; }
+
+    // Whether numberDensity lists the particles near each one (grid.cl): where the program has room for them,
+    // and the lists take at most a quarter of the device's memory (else every walk goes over the cells).
+    static bool listsNear(const DeviceProgram& program, std::size_t count) {
+        const cl_ulong memory = program.device.getInfo<CL_DEVICE_GLOBAL_MEM_SIZE>();
+        return program.nearCapacity > 0 && listSize(program, count) * sizeof(cl_int) <= memory / 4;
+    }
+    static std::size_t listSize(const DeviceProgram& program, std::size_t count) {
+        return (count + program.nearBlock - 1) / program.nearBlock * program.nearBlock * program.nearCapacity;
+    }
+    bool listNear = false;
 
     GridArgs<Real> grid;
     cl::Buffer order;

@@ -66,7 +66,7 @@ class OpenClBackend : public Backend {
     void setState(const Particles& s) override {
         const StepConstants& k = constants();
         count_ = s.size();
-        largestSpeed_ = std::numeric_limits<double>::infinity();  // unknown until a step is checked
+        forgetMotion();  // unknown until a step is checked
         particles_.emplace(program_, s, features_.motion);
         cells_.emplace(program_, count_, k.domainMin, k.domainMax, k.model.largestRadius(),
                        cellReachFor(rowLanes_), k.dimensions);
@@ -87,7 +87,10 @@ class OpenClBackend : public Backend {
 
     void getState(Particles& s) override { particles_->download(s, constants().model.n0NumberDensity); }
     void keepGoodState() override { particles_->keep(); }
-    void restoreGoodState() override { particles_->restore(); }
+    void restoreGoodState() override {
+        particles_->restore();
+        forgetMotion();  // the last check's speed was of the state taken back
+    }
     std::vector<std::vector<ParticleSample>> gather(const SampleQuery& query) override {
         return sampler_.gather(*particles_, query);
     }
@@ -146,8 +149,15 @@ class OpenClBackend : public Backend {
     std::vector<Real> motionHost_, solidsHost_;
     cl::Buffer solids_;
     std::vector<Real> speeds_;  // checkStep's results, read back every step
-    double largestSpeed_ = std::numeric_limits<double>::infinity();  // the fluid's, at the last check
-    double moved_ = std::numeric_limits<double>::infinity();  // a bound on the explicit step's displacements
+    // What bounds the explicit step's displacements (collide): the fluid's largest speed at the last check, the
+    // walls' offsets at the last step, and the bound itself; infinite (the collision sorts) when not known.
+    double largestSpeed_ = std::numeric_limits<double>::infinity();
+    std::vector<MotionState> lastMotions_;
+    double moved_ = std::numeric_limits<double>::infinity();
+    void forgetMotion() {
+        largestSpeed_ = moved_ = std::numeric_limits<double>::infinity();
+        lastMotions_.clear();
+    }
     std::vector<cl_int> bads_, losts_;
 };
 
@@ -180,11 +190,18 @@ void OpenClBackend<Real, Acc>::predict(double dt, const std::vector<MotionState>
     }
     s.takeNextMotion();
     // How far the explicit step moved a particle at most: the fluid by dt |u + dt (g + viscosity)|, which the
-    // last step's largest speed and gravity bound (twice, for the viscous term and rounding), a wall with its motion.
-    double fastest = largestSpeed_ + dt * std::hypot(k.gravity[0], k.gravity[1], k.gravity[2]);
-    for (const MotionState& ms : motions)
-        fastest = std::max(fastest, std::hypot(ms.velocity[0], ms.velocity[1], ms.velocity[2]));
-    moved_ = 2 * dt * fastest;
+    // last step's largest speed and gravity bound (twice, for the viscous term and rounding); a wall by the
+    // change of its motion's offset since the last step (unknown at the first: then infinite).
+    moved_ = 2 * dt * (largestSpeed_ + dt * std::hypot(k.gravity[0], k.gravity[1], k.gravity[2]));
+    for (std::size_t m = 0; m < motions.size(); ++m) {
+        const Vector3& now = motions[m].offset;
+        const double wall = m < lastMotions_.size()
+                                ? std::hypot(now[0] - lastMotions_[m].offset[0], now[1] - lastMotions_[m].offset[1],
+                                             now[2] - lastMotions_[m].offset[2])
+                                : std::numeric_limits<double>::infinity();
+        moved_ = std::max(moved_, 2 * wall);
+    }
+    lastMotions_ = motions;
 }
 
 // The collision walks the cells within its distance of each particle (mps.cl). They hold every pair closer than
@@ -196,9 +213,11 @@ void OpenClBackend<Real, Acc>::collide(double dt) {
     if (count_ == 0) return;
     const MpsModel& m = constants().model;
     DeviceParticles<Real>& s = *particles_;
-    const Real distance = real(m.collisionDistance), cellSize = cells_->grid.cellSize;
-    const int reach = std::clamp(static_cast<int>(std::ceil(distance / cellSize)), 1, cellReachFor(rowLanes_));
-    if (!(m.collisionDistance + moved_ <= reach * static_cast<double>(cellSize))) s.sortByCell(*cells_);
+    // The device's cellsWithin, taken no larger than it can come out there (its division may round otherwise).
+    const double cellSize = cells_->grid.cellSize;
+    const int reach = std::clamp(static_cast<int>(std::ceil(m.collisionDistance / cellSize * (1 - 1e-5))), 1,
+                                 cellReachFor(rowLanes_));
+    if (!(m.collisionDistance + moved_ <= reach * cellSize)) s.sortByCell(*cells_);
     program_.run("collide", count_, n(), s.real[X], s.real[Y], s.real[Z], s.real[U], s.real[V], s.real[W],
                  s.integer[TYPE], cells_->grid, real(m.collisionDistance),
                  real(mps_collision_mass_share(m.collisionCoefficient)), du_[0], du_[1], du_[2]);
@@ -228,8 +247,8 @@ void OpenClBackend<Real, Acc>::numberDensityAndSurface() {
     DeviceParticles<Real>& s = *particles_;
     program_.run("numberDensity", count_, n(), s.real[X], s.real[Y], s.real[Z], s.integer[TYPE], cells_->grid,
                  real(m.reNumberDensity), real(m.n0NumberDensity), real(m.beta),
-                 real(mps_asymmetry_threshold(m.alpha, m.F0)), real(m.largestRadius()), s.real[N_STAR],
-                 s.integer[SURFACE]);
+                 real(mps_asymmetry_threshold(m.alpha, m.F0)), real(m.largestRadius()),
+                 static_cast<cl_int>(cells_->listNear), s.real[N_STAR], s.integer[SURFACE]);
 }
 
 template <class Real, class Acc>

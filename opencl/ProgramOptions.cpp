@@ -26,6 +26,7 @@ bool nearListsOnGpus() {
 // walks the cells instead (grid.cl).
 int nearCapacityFor(const StepConstants& k) {
     const double r = k.model.largestRadius() / k.model.spacing, pi = 3.14159265358979;
+    if (!(r > 0 && r < 20)) return 0;  // no lists: a model that the backend refuses next, or radii past use
     const double lattice = k.dimensions == 3 ? 4.0 / 3.0 * pi * r * r * r : pi * r * r;
     return static_cast<int>(std::ceil(2 * lattice)) + 8;
 }

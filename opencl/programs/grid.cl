@@ -93,7 +93,7 @@ MPS_INLINE int cellKey(const REAL x, const REAL y, const REAL z, const REAL grid
 #ifndef NEAR_BLOCK
 #define NEAR_BLOCK 1
 #endif
-#define NEAR_AT(i, s) ((((i) / NEAR_BLOCK) * NEAR_CAPACITY + (s)) * NEAR_BLOCK + (i) % NEAR_BLOCK)
+#define NEAR_AT(i, s) ((((long)(i) / NEAR_BLOCK) * NEAR_CAPACITY + (s)) * NEAR_BLOCK + (i) % NEAR_BLOCK) /* past 2^31 in 3D */
 /* clang-format off */
 #define FOR_EACH_NEAR(i, px, py, pz, j)                                                                   \
     {                                                                                                      \
@@ -102,10 +102,10 @@ MPS_INLINE int cellKey(const REAL x, const REAL y, const REAL z, const REAL grid
         const int cy_ = cellCoordinate(py, gridY, cellSize, ny);                                         \
         const int cz_ = cellCoordinate(pz, gridZ, cellSize, nz);                                         \
         FOR_EACH_COLUMN_(cx_, cy_, cz_, CELL_REACH, listed_, first_, last_)                              \
-        const int begin_ = listed_ ? NEAR_AT(i, 0) : cellStart[first_];                                   \
-        const int end_ = listed_ ? NEAR_AT(i, nearCount[i]) : cellStart[last_ + 1];                      \
-        for (int m_ = begin_; m_ < end_; m_ += listed_ ? NEAR_BLOCK : 1) {                                \
-            const int j = listed_ ? nearList[m_] : m_;
+        const long begin_ = listed_ ? NEAR_AT(i, 0) : cellStart[first_];                                  \
+        const long end_ = listed_ ? NEAR_AT(i, nearCount[i]) : cellStart[last_ + 1];                     \
+        for (long m_ = begin_; m_ < end_; m_ += listed_ ? NEAR_BLOCK : 1) {                               \
+            const int j = listed_ ? nearList[m_] : (int)m_;
 #define END_EACH_NEAR \
     }                 \
     END_EACH_COLUMN_  \

@@ -151,7 +151,8 @@ __kernel void numberDensity(const int count, __global const REAL* x, __global co
                             __global const REAL* z, __global const int* type, GRID_PARAMS, const REAL re,
                             const REAL n0, const REAL beta,
                             const REAL asymmetryThreshold, /* mps_asymmetry_threshold */
-                            const REAL largestRadius, __global REAL* nStar, __global int* surface) {
+                            const REAL largestRadius, const int listNear, /* 0: the lists do not fit */
+                            __global REAL* nStar, __global int* surface) {
     const int i = get_global_id(0);
     if (i >= count) return;
     const REAL xi = x[i], yi = y[i], zi = z[i], re2 = re * re, near2 = largestRadius * largestRadius;
@@ -161,7 +162,7 @@ __kernel void numberDensity(const int count, __global const REAL* x, __global co
         const REAL dx = xi - x[j], dy = yi - y[j], dz = -Z_OFFSET(z, j, zi);
         const REAL r2 = dx * dx + dy * dy + dz * dz;
 #if NEAR_CAPACITY > 0
-        if (r2 < near2) {
+        if (r2 < near2 && listNear) {
             if (nearby < NEAR_CAPACITY) nearList[NEAR_AT(i, nearby)] = j;
             ++nearby;
         }
@@ -170,7 +171,7 @@ __kernel void numberDensity(const int count, __global const REAL* x, __global co
         mps_density_add(&sum, KERNEL, re, r2, dx, dy, dz);
     END_EACH_NEIGHBOUR
 #if NEAR_CAPACITY > 0
-    nearCount[i] = nearby;
+    nearCount[i] = listNear ? nearby : NEAR_CAPACITY + 1; /* more than a list holds: walk the cells */
 #endif
     nStar[i] = (REAL)sum.n;
     surface[i] = mps_on_surface(SURFACE_DETECTION, type[i], sum, DIM, n0, beta, asymmetryThreshold) ? 1 : 0;
