@@ -22,7 +22,7 @@ class DeviceCellList {
     // `reach` the CELL_REACH the programs were built with (ProgramOptions.hpp).
     DeviceCellList(DeviceProgram& program, std::size_t count, const Vector3& domainMin,
                    const Vector3& domainMax, double radius, int reach, int dimensions)
-        : program_(program), count_(count) {
+        : listNear(listsNear(program, count)), program_(program), count_(count) {
         const double cellSize = radius / reach;
         cellCount_ = 1;
         cl_int cells[3];
@@ -47,8 +47,7 @@ class DeviceCellList {
                 cells[2],
                 program.buffer<cl_int>(cellCount_ + 1),
                 program.buffer<cl_int>(std::max<std::size_t>(1, program.nearCapacity ? count : 0)),
-                program.buffer<cl_int>(std::max<std::size_t>(1, listsNear(program, count) ? listSize(program, count) : 0))};
-        listNear = listsNear(program, count);
+                program.buffer<cl_int>(std::max<std::size_t>(1, listNear ? listSize(program, count) : 0))};
         order = program.buffer<cl_int>(count);
         key_ = program.buffer<cl_int>(count);
         perCell_ = program.buffer<cl_int>(cellCount_ + 1);
@@ -80,7 +79,7 @@ class DeviceCellList {
     static std::size_t listSize(const DeviceProgram& program, std::size_t count) {
         return (count + program.nearBlock - 1) / program.nearBlock * program.nearBlock * program.nearCapacity;
     }
-    bool listNear = false;
+    const bool listNear;  // listsNear for this program and count, passed to numberDensity
 
     GridArgs<Real> grid;
     cl::Buffer order;

@@ -153,8 +153,9 @@ class DeviceMultigrid {
         program_.run("multigridCoarseFirstRows", n_, count(), packed_, first.cells[0], first.cells[1],
                      first.cells[2], scale, e_, rowStencil_, omega, inverseDiagonal_, r, rowResidual_, rowSweep_, z);
         if (settings_.sweeps == 1) {
-            program_.run("multigridRestrictSwept", first.count() * program_.rowLanes, first.size(), first.cells[0], first.cells[1],
-                         first.cells[2], cellStart_, order_, count(), rowStencil_, rowResidual_, rowSweep_, r_);
+            program_.run("multigridRestrictSwept", first.count() * program_.rowLanes, first.size(), first.cells[0],
+                         first.cells[1], first.cells[2], cellStart_, order_, count(), rowStencil_, rowResidual_,
+                         rowSweep_, r_);
         } else {
             for (int s = 1; s < settings_.sweeps; ++s) sweepRows(A, r, z);
             residualOfRows(A, r, z);
@@ -230,7 +231,8 @@ class DeviceMultigrid {
     std::vector<Level> levels_;  // level 1 first
     DeviceScan scan_;
     cl::Buffer stencils_, inverseDiagonals_, occupied_, r_, e_, t_, table_;  // the levels' cells, packed
-    cl::Buffer rowStencil_, rowResidual_, rowSweep_, partial_, key_, order_, identity_, perCell_, cellStart_, fill_, packed_;
+    cl::Buffer rowStencil_, rowResidual_, rowSweep_, partial_, key_, order_, identity_, perCell_, cellStart_, fill_,
+        packed_;
     cl::Buffer inverseDiagonal_, rowCell_;  // of the matrix set up
 };
 

@@ -149,6 +149,7 @@ class OpenClBackend : public Backend {
     std::vector<Real> motionHost_, solidsHost_;
     cl::Buffer solids_;
     std::vector<Real> speeds_;  // checkStep's results, read back every step
+    std::vector<cl_int> bads_, losts_;
     // What bounds the explicit step's displacements (collide): the fluid's largest speed at the last check, the
     // walls' offsets at the last step, and the bound itself; infinite (the collision sorts) when not known.
     double largestSpeed_ = std::numeric_limits<double>::infinity();
@@ -158,7 +159,6 @@ class OpenClBackend : public Backend {
         largestSpeed_ = moved_ = std::numeric_limits<double>::infinity();
         lastMotions_.clear();
     }
-    std::vector<cl_int> bads_, losts_;
 };
 
 template <class Real, class Acc>
@@ -303,7 +303,8 @@ StepReport OpenClBackend<Real, Acc>::checkParticles() {
     program_.queue.enqueueReadBuffer(groupLost_, CL_FALSE, 0, groups_ * sizeof(cl_int), losts_.data());
     program_.queue.finish();  // one wait for all three
     report.maxFluidSpeed = *std::max_element(speeds_.begin(), speeds_.end());
-    largestSpeed_ = std::isfinite(report.maxFluidSpeed) ? report.maxFluidSpeed : std::numeric_limits<double>::infinity();
+    largestSpeed_ =
+        std::isfinite(report.maxFluidSpeed) ? report.maxFluidSpeed : std::numeric_limits<double>::infinity();
     const cl_int bad = *std::min_element(bads_.begin(), bads_.end());
     const cl_int lost = *std::min_element(losts_.begin(), losts_.end());
     report.badParticle = bad == INT_MAX ? -1 : bad;

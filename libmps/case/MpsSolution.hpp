@@ -7,11 +7,11 @@
 
 namespace mps {
 
-// `multigrid { ... }` of the p solver, for `preconditioner multigrid;` (mps/Multigrid.hpp): one V-cycle over
-// the particles and cells of the largest radius over their box, as many levels as halving the cells takes.
 // The default scale of the coarse correction of `cycle coarseFirst` (the settings' own is smoothFirst's).
 constexpr double coarseFirstCorrection = 1.25;
 
+// `multigrid { ... }` of the p solver, for `preconditioner multigrid;` (mps/Multigrid.hpp): one V-cycle over
+// the particles and cells of the largest radius over their box, as many levels as halving the cells takes.
 struct MultigridSettings {
     // The particles' level: smoothFirst, sweeps - coarse correction - sweeps (the cells' levels always so), or
     // coarseFirst, coarse correction - sweeps - coarse correction, which with one sweep takes no product by the

@@ -93,7 +93,8 @@ MPS_INLINE int cellKey(const REAL x, const REAL y, const REAL z, const REAL grid
 #ifndef NEAR_BLOCK
 #define NEAR_BLOCK 1
 #endif
-#define NEAR_AT(i, s) ((((long)(i) / NEAR_BLOCK) * NEAR_CAPACITY + (s)) * NEAR_BLOCK + (i) % NEAR_BLOCK) /* past 2^31 in 3D */
+/* in long: past 2^31 entries in 3D */
+#define NEAR_AT(i, s) ((((long)(i) / NEAR_BLOCK) * NEAR_CAPACITY + (s)) * NEAR_BLOCK + (i) % NEAR_BLOCK)
 /* clang-format off */
 #define FOR_EACH_NEAR(i, px, py, pz, j)                                                                   \
     {                                                                                                      \

@@ -46,8 +46,8 @@ __kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1))) void multiplyMa
     const int i = get_global_id(0);
     mps_acc ay = 0, yy = 0;
     if (i < count) {
-        const mps_acc yi = matrixFreeRowTimes(i, x, y, z, type, surface, GRID_ARGS, reLaplacian, coefficient, equationRow, diagonalAt,
-                                              value, in);
+        const mps_acc yi = matrixFreeRowTimes(i, x, y, z, type, surface, GRID_ARGS, reLaplacian, coefficient,
+                                              equationRow, diagonalAt, value, in);
         out[i] = yi;
         ay = a[i] * yi;
         yy = yi * yi;

@@ -487,6 +487,7 @@ __kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1))) void multigridC
             e[o + f] += scale * e[co + mps_cell_at(x >> 1, y >> 1, z >> 1, cy, cz)];
         END_EACH_CELL_
         MG_BARRIER_();
-        for (int s = 0; s < sweeps; ++s) mgSweepCells(nx, ny, nz, o, omega, stencils, occupied, inverseDiagonal, r, e, t);
+        for (int s = 0; s < sweeps; ++s)
+            mgSweepCells(nx, ny, nz, o, omega, stencils, occupied, inverseDiagonal, r, e, t);
     }
 }

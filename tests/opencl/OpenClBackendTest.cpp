@@ -242,7 +242,8 @@ TEST(OpenClBackend, ParticlesThatMovedSinceTheSortStillCollide) {
         if (s.particles.type[i] == static_cast<int>(ParticleType::Fluid) && d < best) best = d, a = i;
     }
     for (std::size_t i = 0; i < s.particles.size(); ++i)
-        if (std::fabs(s.particles.x[i] - s.particles.x[a] - l0) < 1e-9 && std::fabs(s.particles.y[i] - s.particles.y[a]) < 1e-9)
+        if (std::fabs(s.particles.x[i] - s.particles.x[a] - l0) < 1e-9 &&
+            std::fabs(s.particles.y[i] - s.particles.y[a]) < 1e-9)
             b = i;
     ASSERT_NE(b, 0u);
     s.particles.x[b] = s.particles.x[a] + 0.95 * l0;

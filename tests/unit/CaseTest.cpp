@@ -170,7 +170,8 @@ TEST(Case, MultigridSettingsAreReadAndChecked) {
     EXPECT_EQ(defaults.cycle, "smoothFirst");
     EXPECT_EQ(defaults.sweeps, 1);
     EXPECT_EQ(defaults.coarseCorrection, 1.5);
-    files["system/mpsSolution"] = "solvers { p { solver CG; preconditioner multigrid; multigrid { cycle coarseFirst; } } }\n";
+    files["system/mpsSolution"] =
+        "solvers { p { solver CG; preconditioner multigrid; multigrid { cycle coarseFirst; } } }\n";
     EXPECT_EQ(readCase(test::writeCase("case-multigrid-coarse-first", files)).pressureSolver.multigrid.coarseCorrection,
               1.25);
     for (const auto& [entry, message] : std::vector<std::pair<std::string, std::string>>{
