@@ -112,9 +112,13 @@ MPS_INLINE void walkColumn(const int k, const int cx, const int cy, const int cz
  * most the largest) of (px, py, pz): along each axis those from the cell of
  * p - radius to that of p + radius (cellsAround). Every particle within the
  * radius is visited in the same order as by FOR_EACH_NEIGHBOUR, so the sums
- * are the same to the bit; a walk over a radius smaller than the cells
- * looks at fewer cells: 2.2 a direction on average instead of 3 for the 3D
- * tutorials' 2.1 l0 in cells of 3.5 l0 (10.6 cells instead of 27). */
+ * are the same to the bit. Only the collision takes it (its distance is a
+ * fraction of a cell, so most particles look at one cell an axis). The
+ * walks over the other radii take the whole reach: on a GPU a warp's
+ * particles lie in one cell and, walking the same cells, read the same
+ * neighbour at once; with ranges of their own they read different ones.
+ * numberDensity and correctByPressure over 2.1 l0 in cells of 3.5 l0 took
+ * 17 % longer this way on an H200 for 10.6 cells instead of 27 (RESULTS.md). */
 #define FOR_EACH_NEIGHBOUR_WITHIN(px, py, pz, radius, j) { CELLS_AROUND_(px, py, pz, radius) NEIGHBOURS_IN_CELLS_(j)
 #define END_EACH_NEIGHBOUR \
     }                      \
@@ -152,9 +156,6 @@ MPS_INLINE void walkColumn(const int k, const int cx, const int cy, const int cz
     for (long m_ = begin_; m_ < end_; m_ += listed_ ? NEAR_BLOCK : 1) {                     \
         const int j = listed_ ? nearList[m_] : (int)m_;
 #define FOR_EACH_NEAR(i, px, py, pz, j) { CELLS_IN_REACH_(px, py, pz) NEAR_IN_CELLS_(i, j)
-/* The same, where a particle walks the cells, over only those that can hold a particle within `radius` (as
- * FOR_EACH_NEIGHBOUR_WITHIN): the same particles within the radius in the same order. */
-#define FOR_EACH_NEAR_WITHIN(i, px, py, pz, radius, j) { CELLS_AROUND_(px, py, pz, radius) NEAR_IN_CELLS_(i, j)
 #define END_EACH_NEAR \
     }                 \
     END_EACH_COLUMN_  \

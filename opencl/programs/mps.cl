@@ -29,7 +29,7 @@ __kernel void explicitStep(const int count, __global const REAL* x, __global con
         mps_acc lap[3] = {0, 0, 0};
 #ifdef HAS_VISCOSITY
         const REAL re2 = reLaplacian * reLaplacian;
-        FOR_EACH_NEIGHBOUR_WITHIN(xi, yi, zi, reLaplacian, j)
+        FOR_EACH_NEIGHBOUR(xi, yi, zi, j)
             if (j == i) continue;
             const REAL dx = x[j] - xi, dy = y[j] - yi, dz = Z_OFFSET(z, j, zi);
             const REAL r2 = dx * dx + dy * dy + dz * dz;
@@ -122,7 +122,7 @@ __kernel void shiftParticles(const int count, __global const REAL* x, __global c
     if (type[i] == MPS_FLUID) {
         const REAL re2 = re * re;
         mps_shift_sum sum = {0, {0, 0, 0}, {0, 0, 0}, {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}};
-        FOR_EACH_NEIGHBOUR_WITHIN(xi, yi, zi, re, j)
+        FOR_EACH_NEIGHBOUR(xi, yi, zi, j)
             if (j == i) continue;
             const REAL dx = x[j] - xi, dy = y[j] - yi, dz = Z_OFFSET(z, j, zi);
             const REAL r2 = dx * dx + dy * dy + dz * dz;
@@ -159,7 +159,7 @@ __kernel void numberDensity(const int count, __global const REAL* x, __global co
     const REAL xi = x[i], yi = y[i], zi = z[i], re2 = re * re, near2 = largestRadius * largestRadius;
     mps_density_sum sum = {0, {0, 0, 0}};
     int nearby = 0; /* the list of the particles near i (grid.cl), i itself included */
-    FOR_EACH_NEIGHBOUR_WITHIN(xi, yi, zi, NEAR_CAPACITY > 0 && listNear ? largestRadius : re, j)
+    FOR_EACH_NEIGHBOUR(xi, yi, zi, j)
         const REAL dx = xi - x[j], dy = yi - y[j], dz = -Z_OFFSET(z, j, zi);
         const REAL r2 = dx * dx + dy * dy + dz * dz;
 #if NEAR_CAPACITY > 0
@@ -248,7 +248,7 @@ __kernel void correctByPressure(const int count, __global const REAL* x, __globa
         REAL reference = mps_gradient_reference(PRESSURE_GRADIENT, p[i]);
         mps_gradient_sums sums = {{0, 0, 0}, {0, 0, 0}}; /* one walk: p_min is taken at its end */
         mps_acc correction[6] = {0, 0, 0, 0, 0, 0};
-        FOR_EACH_NEAR_WITHIN(i, xi, yi, zi, reGradient, j)
+        FOR_EACH_NEAR(i, xi, yi, zi, j)
             if (j == i || !mps_gradient_takes(type[j], surface[j])) continue;
             const REAL dx = x[j] - xi, dy = y[j] - yi, dz = Z_OFFSET(z, j, zi);
             const REAL r2 = dx * dx + dy * dy + dz * dz;
