@@ -66,6 +66,25 @@ __kernel void jacobiInverse(const int n, __global const int* diagonalAt, __globa
 }
 
 #if ROW_LANES > 1
+/* A lane's part of row i: the entries rowStart[i] + lane, + ROW_LANES, ...
+ * ROW_UNROLL of them a pass (1 unless the build asks: CLMPS_ROW_UNROLL, a
+ * benchmark switch), so that a work-item has that many loads in flight
+ * before it adds; the same products added in the same order whatever it is. */
+#ifndef ROW_UNROLL
+#define ROW_UNROLL 1
+#endif
+MPS_INLINE mps_acc lanePart(const int i, const int lane, __global const int* rowStart, __global const int* column,
+                            __global const REAL* value, __global const mps_acc* x) {
+    const int end = rowStart[i + 1];
+    mps_acc sum = 0;
+    for (int e = rowStart[i] + lane; e < end; e += ROW_LANES * ROW_UNROLL)
+        for (int k = 0; k < ROW_UNROLL; ++k) {
+            const int f = e + k * ROW_LANES;
+            if (f < end) sum += value[f] * x[column[f]];
+        }
+    return sum;
+}
+
 /* (A x)_i of the row i = first + lid / ROW_LANES of a block of the
  * work-group's rows, ROW_LANES work-items to a row (on GPUs enough that a
  * row's entries are read in coalesced runs) adding their parts in local
@@ -74,10 +93,7 @@ __kernel void jacobiInverse(const int n, __global const int* diagonalAt, __globa
 MPS_INLINE mps_acc laneRowTimes(const int i, const int n, __global const int* rowStart,
                                 __global const int* column, __global const REAL* value,
                                 __global const mps_acc* x, __local mps_acc* sa) {
-    const int lid = get_local_id(0), lane = lid % ROW_LANES;
-    mps_acc sum = 0;
-    if (i < n)
-        for (int e = rowStart[i] + lane; e < rowStart[i + 1]; e += ROW_LANES) sum += value[e] * x[column[e]];
+    const mps_acc sum = i < n ? lanePart(i, get_local_id(0) % ROW_LANES, rowStart, column, value, x) : 0;
     return laneSum(sum, sa);
 }
 #endif
@@ -106,10 +122,7 @@ MPS_INLINE mps_acc batchRowTimes(const int first, const int n, __global const in
     const int lid = get_local_id(0), lane = lid % ROW_LANES;
     for (int row = lid / ROW_LANES; row < BATCH_ROWS; row += WORK_GROUP / ROW_LANES) {
         const int i = first + row;
-        mps_acc sum = 0;
-        if (i < n)
-            for (int e = rowStart[i] + lane; e < rowStart[i + 1]; e += ROW_LANES) sum += value[e] * x[column[e]];
-        parts[row * PART_STRIDE + lane] = sum;
+        parts[row * PART_STRIDE + lane] = i < n ? lanePart(i, lane, rowStart, column, value, x) : 0;
     }
     barrier(CLK_LOCAL_MEM_FENCE);
     mps_acc sum = 0;
