@@ -103,7 +103,7 @@ add_library(mps_metrics validation/metrics/Curves.cpp validation/metrics/CaseOut
   validation/metrics/DamBreak2DMetrics.cpp validation/metrics/HydrostaticMetrics.cpp
   validation/metrics/SphericTest2Metrics.cpp validation/metrics/LongRunMetrics.cpp
   validation/metrics/FreeSloshingMetrics.cpp validation/metrics/SampleStatistics.cpp
-  validation/metrics/CaseMetrics.cpp)
+  validation/metrics/CaseMetrics.cpp validation/metrics/PressureHistoryMetrics.cpp)
 target_include_directories(mps_metrics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/validation)
 target_link_libraries(mps_metrics PUBLIC mps)
 target_compile_definitions(mps_metrics PRIVATE MPS_VALIDATION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/validation/data")
@@ -123,6 +123,7 @@ mps_test(validation_tests validation
   validation/DamBreakValidationTest.cpp
   validation/HydrostaticValidationTest.cpp
   validation/LongRunMetricsTest.cpp
+  validation/PressureHistoryMetricsTest.cpp
   validation/MovingProbeValidationTest.cpp
   validation/FreeSloshingValidationTest.cpp)
 target_link_libraries(validation_tests PRIVATE mps_metrics)

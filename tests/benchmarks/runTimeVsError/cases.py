@@ -191,6 +191,40 @@ CASES = {
                        ("multigrid", {"preconditioner": "multigrid"})],
         },
     },
+    # The seed's sloshing tank (tutorials/sloshing3D, for a GPU): the wall probes' pressure history of each point
+    # against its "reference", the same settings in double on the same device (issue 10's "P history, single
+    # against double"; caseMetrics pressureHistory), over its first period. The reference is run first and the
+    # "double" point is it. No target: what single precision costs in the history is what it measures.
+    "sloshing3D": {
+        "tutorial": "sloshing3D",
+        "metrics": "pressureHistory",
+        "reference": {"precision": "double"},
+        "endTime": 1.4,
+        "controlDict": ["writeInterval 0.7;", "purgeWrite 1;"],
+        "errors": ["pressureHistoryRMS", "pressurePeakError"],
+        "grids": {"precision": [
+            ("single", {}),
+            ("double", {"precision": "double"}),
+            ("single, tolerance 1e-4", {"tolerance": 1e-4}),
+            ("single, Jacobi", {"preconditioner": "Jacobi"}),
+        ]},
+    },
+    # The same at l0 = 0.02 m (about 15,000 particles, dt 6e-4 s): this 2-core machine's version of it.
+    "sloshing3DCoarse": {
+        "tutorial": "sloshing3D",
+        "around": {"spacing": 0.02},
+        "metrics": "pressureHistory",
+        "reference": {"precision": "double"},
+        "endTime": 1.4,
+        "controlDict": ["deltaT 6e-4;", "writeInterval 0.7;", "purgeWrite 1;"],
+        "errors": ["pressureHistoryRMS", "pressurePeakError"],
+        "grids": {"precision": [
+            ("single", {}),
+            ("double", {"precision": "double"}),
+            ("single, tolerance 1e-4", {"tolerance": 1e-4}),
+            ("single, Jacobi", {"preconditioner": "Jacobi"}),
+        ]},
+    },
     # SPHERIC Test 2 (Kleefsman et al. 2005): P1 on the box, H2 and H4, to 0.65 s (0.2 s past the impact).
     "damBreak3D": {
         "tutorial": "damBreak3D",

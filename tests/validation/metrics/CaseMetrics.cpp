@@ -7,11 +7,12 @@
 #include "FreeSloshingMetrics.hpp"
 #include "HydrostaticMetrics.hpp"
 #include "LongRunMetrics.hpp"
+#include "PressureHistoryMetrics.hpp"
 #include "SphericTest2Metrics.hpp"
 
 namespace mps::metrics {
 
-NamedValues caseMetrics(const std::string& kind, const CaseOutput& run) {
+NamedValues caseMetrics(const std::string& kind, const CaseOutput& run, const CaseOutput* reference) {
     if (kind == "hydrostatic") {
         std::string probes;
         for (const auto& f : run.c.control.functions)
@@ -63,8 +64,13 @@ NamedValues caseMetrics(const std::string& kind, const CaseOutput& run) {
         // amplitudeLost, 1 - kept: the swing's loss as an error (lower is better), for runTimeVsError's plots.
         return {{"frequencyError", f.omega / f.omegaLinear - 1}, {"amplitudeKept", f.kept}, {"amplitudeLost", 1 - f.kept}};
     }
+    if (kind == "pressureHistory") {
+        if (reference == nullptr) throw std::invalid_argument("pressureHistory compares with a reference run: name its folder");
+        const PressureHistoryDifference d = comparePressureHistories(run, *reference);
+        return {{"pressureHistoryRMS", d.rms}, {"pressurePeakError", d.peakError}};
+    }
     throw std::invalid_argument("unknown metrics '" + kind +
-                                "'; valid: hydrostatic damBreak2D spheric2 longRun freeSloshing");
+                                "'; valid: hydrostatic damBreak2D spheric2 longRun freeSloshing pressureHistory");
 }
 
 }  // namespace mps::metrics

@@ -11,6 +11,9 @@
 //                Lowest/Last (of the fluid not on the surface), largestFluidSpeed (m/s)
 //   freeSloshing frequencyError (of the first mode, against linear theory), amplitudeKept (its last
 //                period's swing over the first's, up to five periods)
+//   pressureHistory  against a reference run of the same case (single against double, say):
+//                pressureHistoryRMS (of the difference over the reference's peak), pressurePeakError
+//                (the largest pressure, relative), the worst of the first probes' locations
 
 #include <string>
 #include <utility>
@@ -22,8 +25,9 @@ namespace mps::metrics {
 
 using NamedValues = std::vector<std::pair<std::string, double>>;
 
-// `kind` is one of the five above; another is an error listing them.
-NamedValues caseMetrics(const std::string& kind, const CaseOutput& run);
+// `kind` is one of the six above; another is an error listing them. pressureHistory needs the
+// reference run, the others none.
+NamedValues caseMetrics(const std::string& kind, const CaseOutput& run, const CaseOutput* reference = nullptr);
 
 // The settling time of the still-water statistics, s.
 constexpr double hydrostaticSettling = 0.1;

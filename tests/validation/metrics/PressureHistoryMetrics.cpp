@@ -1,0 +1,57 @@
+#include "PressureHistoryMetrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "Curves.hpp"
+
+namespace mps::metrics {
+
+namespace {
+
+std::string probesOf(const Case& c) {
+    for (const auto& f : c.control.functions)
+        if (f.type == "probes") return f.name;
+    throw std::runtime_error("the case has no probes function object to compare");
+}
+
+}  // namespace
+
+PressureHistoryDifference comparePressureHistories(const Series& run, const Series& reference) {
+    if (run.columns.size() != reference.columns.size() || reference.columns.empty())
+        throw std::runtime_error("the runs' probes differ: " + std::to_string(run.columns.size()) + " and " +
+                                 std::to_string(reference.columns.size()) + " locations");
+    if (run.time.empty()) throw std::runtime_error("the run has no probe samples");
+    PressureHistoryDifference worst;
+    for (std::size_t k = 0; k < reference.columns.size(); ++k) {
+        Curve curve;
+        for (std::size_t row = 0; row < run.time.size(); ++row) curve.emplace_back(run.time[row], run.columns[k][row]);
+        double sum = 0, peak = 0, runPeak = -INFINITY;
+        int samples = 0;
+        for (std::size_t row = 0; row < reference.time.size(); ++row) {
+            const double t = reference.time[row];
+            if (t < run.time.front() || t > run.time.back()) continue;
+            const double d = interpolate(curve, t) - reference.columns[k][row];
+            sum += d * d;
+            peak = std::max(peak, reference.columns[k][row]);
+            ++samples;
+        }
+        for (double p : run.columns[k]) runPeak = std::max(runPeak, p);
+        if (samples == 0) throw std::runtime_error("the runs' probe times do not overlap");
+        const PressureHistoryDifference d{peak > 0 ? std::sqrt(sum / samples) / peak : NAN,
+                                          peak > 0 ? runPeak / peak - 1 : NAN, samples};
+        // NaN (a reference without pressure) wins, so that it is not taken for agreement.
+        if (!(d.rms <= worst.rms)) worst.rms = d.rms;
+        if (!(std::fabs(d.peakError) <= std::fabs(worst.peakError))) worst.peakError = d.peakError;
+        worst.samples = samples;
+    }
+    return worst;
+}
+
+PressureHistoryDifference comparePressureHistories(const CaseOutput& run, const CaseOutput& reference) {
+    return comparePressureHistories(readSeries(run.dir, probesOf(run.c), "p"),
+                                    readSeries(reference.dir, probesOf(reference.c), "p"));
+}
+
+}  // namespace mps::metrics
