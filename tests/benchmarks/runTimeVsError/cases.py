@@ -193,14 +193,15 @@ CASES = {
     },
     # The seed's sloshing tank (tutorials/sloshing3D, for a GPU): the wall probes' pressure history of each point
     # against its "reference", the same settings in double on the same device (issue 10's "P history, single
-    # against double"; caseMetrics pressureHistory), over its first period. The reference is run first and the
-    # "double" point is it. No target: what single precision costs in the history is what it measures.
+    # against double"; caseMetrics pressureHistory), to 1.8 s, past the first impact on the left wall (~1.4 s).
+    # The reference is run first and the "double" point is it. No target: what single precision costs in the
+    # history is what it measures.
     "sloshing3D": {
         "tutorial": "sloshing3D",
         "metrics": "pressureHistory",
         "reference": {"precision": "double"},
-        "endTime": 1.4,
-        "controlDict": ["writeInterval 0.7;", "purgeWrite 1;"],
+        "endTime": 1.8,
+        "controlDict": ["writeInterval 0.9;", "purgeWrite 1;"],
         "errors": ["pressureHistoryRMS", "pressurePeakError"],
         "grids": {"precision": [
             ("single", {}),
@@ -215,8 +216,8 @@ CASES = {
         "around": {"spacing": 0.02},
         "metrics": "pressureHistory",
         "reference": {"precision": "double"},
-        "endTime": 1.4,
-        "controlDict": ["deltaT 6e-4;", "writeInterval 0.7;", "purgeWrite 1;"],
+        "endTime": 1.8,
+        "controlDict": ["deltaT 6e-4;", "writeInterval 0.9;", "purgeWrite 1;"],
         "errors": ["pressureHistoryRMS", "pressurePeakError"],
         "grids": {"precision": [
             ("single", {}),
