@@ -46,17 +46,6 @@ bool productBatchesOnGpus() {
     return value != nullptr && std::string(value) != "0";
 }
 
-// CLMPS_ROW_UNROLL=1|2|4|8: the entries a lane of the product takes a pass (ROW_UNROLL of linalg.cl), for the
-// benchmarks; 1 (no define) by default.
-int rowUnrollOnGpus() {
-    const char* value = std::getenv("CLMPS_ROW_UNROLL");
-    if (value == nullptr) return 1;
-    const std::string text = value;
-    for (int n = 1; n <= 8; n *= 2)
-        if (text == std::to_string(n)) return n;
-    throw std::runtime_error("CLMPS_ROW_UNROLL=" + text + ": the entries a lane takes a pass are 1, 2, 4 or 8");
-}
-
 // Room for twice the particles of a lattice within the largest radius, and a few: a particle with more
 // walks the cells instead (grid.cl).
 int nearCapacityFor(const StepConstants& k) {
@@ -78,7 +67,6 @@ std::string buildOptions(const StepConstants& k, const ProgramFeatures& f, bool 
     else if (nearListsOnGpus())
         o << " -DNEAR_CAPACITY=" << nearCapacityFor(k) << " -DNEAR_BLOCK=32";
     if (rowLanes > 1 && productBatchesOnGpus()) o << " -DPRODUCT_BATCHES";
-    if (rowLanes > 1 && rowUnrollOnGpus() > 1) o << " -DROW_UNROLL=" << rowUnrollOnGpus();
     if (accDouble) o << " -DHAS_FP64";
     if (f.motion) o << " -DHAS_MOTION";
     if (m.viscous()) o << " -DHAS_VISCOSITY";

@@ -67,21 +67,12 @@ __kernel void jacobiInverse(const int n, __global const int* diagonalAt, __globa
 
 #if ROW_LANES > 1
 /* A lane's part of row i: the entries rowStart[i] + lane, + ROW_LANES, ...
- * ROW_UNROLL of them a pass (1 unless the build asks: CLMPS_ROW_UNROLL, a
- * benchmark switch), so that a work-item has that many loads in flight
- * before it adds; the same products added in the same order whatever it is. */
-#ifndef ROW_UNROLL
-#define ROW_UNROLL 1
-#endif
+ * (four entries a pass instead of one, loaded before they are added, gave
+ * the same time on an H100: RESULTS.md). */
 MPS_INLINE mps_acc lanePart(const int i, const int lane, __global const int* rowStart, __global const int* column,
                             __global const REAL* value, __global const mps_acc* x) {
-    const int end = rowStart[i + 1];
     mps_acc sum = 0;
-    for (int e = rowStart[i] + lane; e < end; e += ROW_LANES * ROW_UNROLL)
-        for (int k = 0; k < ROW_UNROLL; ++k) {
-            const int f = e + k * ROW_LANES;
-            if (f < end) sum += value[f] * x[column[f]];
-        }
+    for (int e = rowStart[i] + lane; e < rowStart[i + 1]; e += ROW_LANES) sum += value[e] * x[column[e]];
     return sum;
 }
 

@@ -28,9 +28,8 @@
 #    -> ~290 at 16 lanes (half the trees, a row's ~106 entries in 7 passes of 16 instead of 4 of 32, the last a
 #    third full), -> 265-280 with the batches (84 % of the copy bandwidth, as the statement's own SpMV); fillRows
 #    about the same at 16 lanes. Measured on an H200 (RESULTS.md): 16 lanes and the batches gain nothing worth
-#    having. LAYOUTS="32:0:1 32:0:2 32:0:4 32:0:8" takes a third field, CLMPS_ROW_UNROLL: a lane's entries that
-#    many a pass, their loads in flight before the adds (the same sums). Predicted: the product, at 55 % of the
-#    H200's copy (286.6 us for 0.66 GB), waits on its loads' latency, not their bytes: ~200-230 us at 4.
+#    having. (CLMPS_ROW_UNROLL, four entries a lane a pass, was tried on an H100 in 93cb107 and taken out: no
+#    faster.)
 # Sections to run: the arguments (default 1 5; then 2 3, then 4, each a call of its own).
 set -uo pipefail
 sections=" ${*:-1 5} "
@@ -105,12 +104,10 @@ option_cost() {
 if [[ "$sections" == *" 5 "* ]]; then
     echo "== 5. the lanes a matrix row, the seed tank to 0.03 s, launch profile on"
     for round in $(seq 1 "$rounds"); do
-        # LAYOUTS: lanes:batches[:unroll] (CLMPS_ROW_UNROLL, default 1); LAYOUTS, END: fewer and shorter, where time is short
-        for layout in ${LAYOUTS:-32:0 16:0 32:1 16:1}; do
-            IFS=: read -r lanes batches unroll <<< "$layout"
-            unroll=${unroll:-1} dir="/tmp/lanes$lanes-$batches-${unroll:-1}"
-            echo -n "round $round, $lanes lanes, batches $batches, unroll $unroll: "
-            CLMPS_ROW_LANES=$lanes CLMPS_PRODUCT_BATCHES=$batches CLMPS_ROW_UNROLL=$unroll tests/benchmarks/pressureSolvers.sh \
+        for layout in ${LAYOUTS:-32:0 16:0 32:1 16:1}; do  # LAYOUTS, END: fewer and shorter, where time is short
+            lanes=${layout%:*} batches=${layout#*:} dir="/tmp/lanes${layout/:/-}"
+            echo -n "round $round, $lanes lanes, batches $batches: "
+            CLMPS_ROW_LANES=$lanes CLMPS_PRODUCT_BATCHES=$batches tests/benchmarks/pressureSolvers.sh \
                 "$now" tutorials/sloshing3D "$dir" "-,-,-" -endTime "${END:-0.03}" | grep -E "particles|rror"
             [ "$round" = "$rounds" ] && grep -E "^ +(fillRows|multiply|residual|multigridSweptResidual|pressureSource|numberDensity|correctByPressure|collide) " \
                 "$dir/-_-_-/log.mpsSolver"
