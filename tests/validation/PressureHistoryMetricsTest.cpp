@@ -40,7 +40,7 @@ TEST(PressureHistoryMetrics, MeasuresARunTenPerCentAboveItsReference) {
 
 TEST(PressureHistoryMetrics, IsZeroForTheSameHistoryAndRefusesOtherLocations) {
     const PressureHistoryDifference same = comparePressureHistories(wave(0.01, 1), wave(0.01, 1));
-    EXPECT_LT(same.rms, 1e-12);  // the interpolation's rounding
+    EXPECT_EQ(same.rms, 0);
     EXPECT_EQ(same.peakError, 0);
     Series one = wave(0.01, 1);
     one.columns.pop_back();

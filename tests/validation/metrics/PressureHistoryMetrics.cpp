@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
-#include "Curves.hpp"
 
 namespace mps::metrics {
 
@@ -25,14 +25,19 @@ PressureHistoryDifference comparePressureHistories(const Series& run, const Seri
     if (run.time.empty()) throw std::runtime_error("the run has no probe samples");
     PressureHistoryDifference worst;
     for (std::size_t k = 0; k < reference.columns.size(); ++k) {
-        Curve curve;
-        for (std::size_t row = 0; row < run.time.size(); ++row) curve.emplace_back(run.time[row], run.columns[k][row]);
+        const std::vector<double>& p = run.columns[k];
         double sum = 0, peak = 0, runPeak = -INFINITY;
         int samples = 0;
+        std::size_t j = 0;  // the run's first time at or after t: the reference's times ascend
         for (std::size_t row = 0; row < reference.time.size(); ++row) {
             const double t = reference.time[row];
             if (t < run.time.front() || t > run.time.back()) continue;
-            const double d = interpolate(curve, t) - reference.columns[k][row];
+            while (run.time[j] < t) ++j;
+            // At a time of the run its sample, so that a run against itself differs by nothing; linear between.
+            const double at = run.time[j] == t ? p[j]
+                                               : p[j - 1] + (p[j] - p[j - 1]) * (t - run.time[j - 1]) /
+                                                                (run.time[j] - run.time[j - 1]);
+            const double d = at - reference.columns[k][row];
             sum += d * d;
             peak = std::max(peak, reference.columns[k][row]);
             ++samples;
