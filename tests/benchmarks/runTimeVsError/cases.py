@@ -203,12 +203,10 @@ CASES = {
         "endTime": 1.8,
         "controlDict": ["writeInterval 0.9;", "purgeWrite 1;"],
         "errors": ["pressureHistoryRMS", "pressurePeakError"],
-        "grids": {"precision": [
-            ("single", {}),
-            ("double", {"precision": "double"}),
-            ("single, tolerance 1e-4", {"tolerance": 1e-4}),
-            ("single, Jacobi", {"preconditioner": "Jacobi"}),
-        ]},
+        # Each point and its reference take ~5 minutes of an H100 (12,000 steps at ~25 ms): a grid a call.
+        "grids": {"precision": [("single", {}), ("double", {"precision": "double"})],
+                  "solver": [("single, tolerance 1e-4", {"tolerance": 1e-4}),
+                             ("single, Jacobi", {"preconditioner": "Jacobi"})]},
     },
     # The same at l0 = 0.02 m (about 15,000 particles, dt 6e-4 s): this 2-core machine's version of it.
     "sloshing3DCoarse": {
