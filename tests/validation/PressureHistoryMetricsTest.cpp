@@ -45,6 +45,10 @@ TEST(PressureHistoryMetrics, IsZeroForTheSameHistoryAndRefusesOtherLocations) {
     Series one = wave(0.01, 1);
     one.columns.pop_back();
     EXPECT_THROW(comparePressureHistories(one, wave(0.01, 1)), std::runtime_error);
-    // A reference without pressure says nothing: NaN, not agreement.
+    // A reference without pressure says nothing: NaN, not agreement; a dry location of it is left out.
     EXPECT_TRUE(std::isnan(comparePressureHistories(wave(0.01, 1), wave(0.01, 0)).rms));
+    Series dry = wave(0.01, 1), run = wave(0.01, 1.1);
+    for (double& p : dry.columns[1]) p = 0;
+    for (double& p : run.columns[1]) p = 1e6;
+    EXPECT_NEAR(comparePressureHistories(run, dry).peakError, 0.1, 1e-9);
 }

@@ -44,13 +44,13 @@ PressureHistoryDifference comparePressureHistories(const Series& run, const Seri
         }
         for (double p : run.columns[k]) runPeak = std::max(runPeak, p);
         if (samples == 0) throw std::runtime_error("the runs' probe times do not overlap");
-        const PressureHistoryDifference d{peak > 0 ? std::sqrt(sum / samples) / peak : NAN,
-                                          peak > 0 ? runPeak / peak - 1 : NAN, samples};
-        // NaN (a reference without pressure) wins, so that it is not taken for agreement.
-        if (!(d.rms <= worst.rms)) worst.rms = d.rms;
+        if (!(peak > 0)) continue;  // a location the reference's water never reached says nothing
+        const PressureHistoryDifference d{std::sqrt(sum / samples) / peak, runPeak / peak - 1, samples};
+        if (!(d.rms <= worst.rms)) worst.rms = d.rms;  // NaN (a run's NaN sample) wins: it is no agreement
         if (!(std::fabs(d.peakError) <= std::fabs(worst.peakError))) worst.peakError = d.peakError;
         worst.samples = samples;
     }
+    if (worst.samples == 0) worst.rms = worst.peakError = NAN;  // no location saw pressure
     return worst;
 }
 

@@ -14,9 +14,11 @@ struct PressureHistoryDifference {
     int samples = 0;       // the reference's samples compared
 };
 
-// The worst over the locations of the two series (the same number of them):
-// the run is interpolated (linear) at the reference's times within its own
-// range. An error where the locations differ or nothing overlaps.
+// The worst over the locations of the two series (the same number of them)
+// where the reference has pressure: the run is taken at the reference's
+// times within its own range (linear between its samples). NaN where no
+// location of the reference has pressure; an error where the locations
+// differ or the times do not overlap.
 PressureHistoryDifference comparePressureHistories(const Series& run, const Series& reference);
 
 // The same for two run folders, by the first probes function object of the case.
