@@ -13,6 +13,8 @@
 namespace mps::metrics {
 
 NamedValues caseMetrics(const std::string& kind, const CaseOutput& run, const CaseOutput* reference) {
+    if (reference != nullptr && kind != "pressureHistory")
+        throw std::invalid_argument(kind + " compares with its case's own reference: it takes no reference run");
     if (kind == "hydrostatic") {
         std::string probes;
         for (const auto& f : run.c.control.functions)
