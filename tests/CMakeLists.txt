@@ -114,7 +114,8 @@ target_link_libraries(caseMetrics PRIVATE mps_metrics)
 add_test(NAME driver.runTimeVsErrorSmoke
          COMMAND ${CMAKE_COMMAND} -DDRIVER=${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/runTimeVsError/runTimeVsError
                  -DSOLVER=$<TARGET_FILE:mpsSolver> -DMETRICS=$<TARGET_FILE:caseMetrics>
-                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/runTimeVsErrorSmoke -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/RunTimeVsErrorSmoke.cmake)
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/runTimeVsErrorSmoke -DOPENCL=${MPS_WITH_OPENCL}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/RunTimeVsErrorSmoke.cmake)
 set_tests_properties(driver.runTimeVsErrorSmoke PROPERTIES LABELS driver)
 
 # Whole tutorials against analytic and measured references (minutes, not seconds).

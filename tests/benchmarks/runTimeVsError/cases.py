@@ -222,7 +222,13 @@ CASES = {
             ("double", {"precision": "double"}),
             ("single, tolerance 1e-4", {"tolerance": 1e-4}),
             ("single, Jacobi", {"preconditioner": "Jacobi"}),
-        ]},
+        ],
+            # The driver's own test of a case with a reference run, on an OpenCL device: 20 steps.
+            "smoke": [("single", {}), ("double", {"precision": "double"})]},
+        "smokeEndTime": 0.012,
+        # Single against double over 20 steps differ by ~2e-5 of the peak: a broken comparison (NaN, or the
+        # runs' probes mixed up) fails these.
+        "smokeBounds": {"pressureHistoryRMS": 0.001, "pressurePeakError": 0.001},
     },
     # SPHERIC Test 2 (Kleefsman et al. 2005): P1 on the box, H2 and H4, to 0.65 s (0.2 s past the impact).
     "damBreak3D": {
