@@ -47,6 +47,7 @@ double interpolate(const Curve& curve, double x) {
                                [](const std::pair<double, double>& p, double v) { return p.first < v; });
     if (hi == curve.begin()) return hi->second;
     if (hi == curve.end()) return curve.back().second;
+    if (hi->first == x) return hi->second;  // a sample's own value, not one rounded through the line to it
     auto lo = hi - 1;
     return lo->second + (hi->second - lo->second) * (x - lo->first) / (hi->first - lo->first);
 }

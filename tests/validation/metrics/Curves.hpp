@@ -18,7 +18,7 @@ std::filesystem::path validationDataDir();
 // columns named `x` and `y` of its header, or the first two where empty.
 Curve readValidationTable(const std::string& file, const std::string& x = "", const std::string& y = "");
 
-// y at x, linear between the points, the end values beyond them.
+// y at x, linear between the points (a point's own y at its x), the end values beyond them.
 double interpolate(const Curve& curve, double x);
 
 struct CurveError {

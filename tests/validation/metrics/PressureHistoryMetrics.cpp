@@ -5,18 +5,9 @@
 #include <stdexcept>
 #include <vector>
 
+#include "Curves.hpp"
 
 namespace mps::metrics {
-
-namespace {
-
-std::string probesOf(const Case& c) {
-    for (const auto& f : c.control.functions)
-        if (f.type == "probes") return f.name;
-    throw std::runtime_error("the case has no probes function object to compare");
-}
-
-}  // namespace
 
 PressureHistoryDifference comparePressureHistories(const Series& run, const Series& reference) {
     if (run.columns.size() != reference.columns.size() || reference.columns.empty())
@@ -25,18 +16,15 @@ PressureHistoryDifference comparePressureHistories(const Series& run, const Seri
     if (run.time.empty()) throw std::runtime_error("the run has no probe samples");
     PressureHistoryDifference worst;
     for (std::size_t k = 0; k < reference.columns.size(); ++k) {
-        const std::vector<double>& p = run.columns[k];
+        Curve curve;
+        for (std::size_t row = 0; row < run.time.size(); ++row) curve.emplace_back(run.time[row], run.columns[k][row]);
         double sum = 0, peak = 0, runPeak = -INFINITY;
         int samples = 0;
-        std::size_t j = 0;  // the run's first time at or after t: the reference's times ascend
         for (std::size_t row = 0; row < reference.time.size(); ++row) {
             const double t = reference.time[row];
             if (t < run.time.front() || t > run.time.back()) continue;
-            while (run.time[j] < t) ++j;
-            // At a time of the run its sample, so that a run against itself differs by nothing; linear between.
-            const double at = run.time[j] == t ? p[j]
-                                               : p[j - 1] + (p[j] - p[j - 1]) * (t - run.time[j - 1]) /
-                                                                (run.time[j] - run.time[j - 1]);
+            // A sample's own value at a time both runs have, so that a run against itself differs by nothing.
+            const double at = interpolate(curve, t);
             const double d = at - reference.columns[k][row];
             sum += d * d;
             peak = std::max(peak, reference.columns[k][row]);
@@ -55,8 +43,8 @@ PressureHistoryDifference comparePressureHistories(const Series& run, const Seri
 }
 
 PressureHistoryDifference comparePressureHistories(const CaseOutput& run, const CaseOutput& reference) {
-    return comparePressureHistories(readSeries(run.dir, probesOf(run.c), "p"),
-                                    readSeries(reference.dir, probesOf(reference.c), "p"));
+    return comparePressureHistories(readSeries(run.dir, firstFunctionObject(run.c, "probes").name, "p"),
+                                    readSeries(reference.dir, firstFunctionObject(reference.c, "probes").name, "p"));
 }
 
 }  // namespace mps::metrics
