@@ -16,10 +16,7 @@ NamedValues caseMetrics(const std::string& kind, const CaseOutput& run, const Ca
     if (reference != nullptr && kind != "pressureHistory")
         throw std::invalid_argument(kind + " compares with its case's own reference: it takes no reference run");
     if (kind == "hydrostatic") {
-        std::string probes;
-        for (const auto& f : run.c.control.functions)
-            if (f.type == "probes" && probes.empty()) probes = f.name;
-        const Hydrostatic h = compareWithHydrostatic(run, probes, hydrostaticSettling);
+        const Hydrostatic h = compareWithHydrostatic(run, firstFunctionObject(run.c, "probes").name, hydrostaticSettling);
         double error = 0, noise = 0, zeros = 0;
         for (const ProbeStatistics& p : h.probes) {
             error = std::max(error, std::fabs(p.mean / p.expected - 1));

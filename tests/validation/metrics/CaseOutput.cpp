@@ -109,6 +109,12 @@ const FunctionObjectSettings& functionObject(const Case& c, const std::string& n
                              "'");
 }
 
+const FunctionObjectSettings& firstFunctionObject(const Case& c, const std::string& type) {
+    for (const auto& f : c.control.functions)
+        if (f.type == type) return f;
+    throw std::runtime_error("the case has no " + type + " function object");
+}
+
 const RegionSettings* findContainer(const Case& c) {
     for (const auto& r : c.particles.regions)
         if (!r.fluid && r.container) return &r;

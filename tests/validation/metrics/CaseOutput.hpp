@@ -38,6 +38,8 @@ double largestFluidSpeed(const std::string& log);
 const RegionSettings& fluidRegion(const Case& c);
 // Its function object `name` (of `type`, where given); an error naming both where it has none.
 const FunctionObjectSettings& functionObject(const Case& c, const std::string& name, const std::string& type = "");
+// Its first function object of `type`; an error naming the type where it has none.
+const FunctionObjectSettings& firstFunctionObject(const Case& c, const std::string& type);
 // Its tank: the first wall region of shape container (null, or an error, where it has none).
 const RegionSettings* findContainer(const Case& c);
 const RegionSettings& containerRegion(const Case& c);
