@@ -94,6 +94,26 @@ def regularisation(label, tutorial):
             (label + ", shifting", {**tutorial, "shifting": "fickian"})]
 
 
+# The seed's sloshing tank (tutorials/sloshing3D): the wall probes' pressure history of each point against its
+# "reference", the same settings in double on the same device (issue 10's "P history, single against double";
+# caseMetrics pressureHistory), to 1.8 s, past the first impact on the left wall (~1.4 s). The reference is run
+# first and the "double" point is it. No target: what single precision costs in the history is what it measures.
+SLOSHING_HISTORY = {
+    "tutorial": "sloshing3D",
+    "metrics": "pressureHistory",
+    "reference": {"precision": "double"},
+    "endTime": 1.8,
+    "controlDict": ["writeInterval 0.9;", "purgeWrite 1;"],
+    "errors": ["pressureHistoryRMS", "pressurePeakError"],
+}
+SLOSHING_HISTORY_GRID = [
+    ("single", {}),
+    ("double", {"precision": "double"}),
+    ("single, tolerance 1e-4", {"tolerance": 1e-4}),
+    ("single, Jacobi", {"preconditioner": "Jacobi"}),
+]
+
+
 CASES = {
     # Still water 0.2 m deep (validation: HydrostaticTank2D.ProbesGiveTheHydrostaticPressure).
     "hydrostaticTank2D": {
@@ -191,40 +211,22 @@ CASES = {
                        ("multigrid", {"preconditioner": "multigrid"})],
         },
     },
-    # The seed's sloshing tank (tutorials/sloshing3D, for a GPU): the wall probes' pressure history of each point
-    # against its "reference", the same settings in double on the same device (issue 10's "P history, single
-    # against double"; caseMetrics pressureHistory), to 1.8 s, past the first impact on the left wall (~1.4 s).
-    # The reference is run first and the "double" point is it. No target: what single precision costs in the
-    # history is what it measures.
-    "sloshing3D": {
-        "tutorial": "sloshing3D",
-        "metrics": "pressureHistory",
-        "reference": {"precision": "double"},
-        "endTime": 1.8,
-        "controlDict": ["writeInterval 0.9;", "purgeWrite 1;"],
-        "errors": ["pressureHistoryRMS", "pressurePeakError"],
-        # Each point and its reference take ~5 minutes of an H100 (12,000 steps at ~25 ms): a grid a call.
-        "grids": {"precision": [("single", {}), ("double", {"precision": "double"})],
-                  "solver": [("single, tolerance 1e-4", {"tolerance": 1e-4}),
-                             ("single, Jacobi", {"preconditioner": "Jacobi"})]},
-    },
-    # The same at l0 = 0.02 m (about 15,000 particles, dt 6e-4 s): this 2-core machine's version of it.
+    # The seed's sloshing tank (tutorials/sloshing3D, for a GPU; SLOSHING_HISTORY): each run of a grid takes
+    # ~5 minutes of an H100 (12,000 steps at ~25 ms), so a grid a call.
+    "sloshing3D": {**SLOSHING_HISTORY, "grids": {
+        "precision": SLOSHING_HISTORY_GRID[:2],
+        "solver": SLOSHING_HISTORY_GRID[2:],
+    }},
+    # The same at l0 = 0.02 m (32,664 particles, dt 6e-4 s): this 2-core machine's version of it.
     "sloshing3DCoarse": {
-        "tutorial": "sloshing3D",
+        **SLOSHING_HISTORY,
         "around": {"spacing": 0.02},
-        "metrics": "pressureHistory",
-        "reference": {"precision": "double"},
-        "endTime": 1.8,
-        "controlDict": ["deltaT 6e-4;", "writeInterval 0.9;", "purgeWrite 1;"],
-        "errors": ["pressureHistoryRMS", "pressurePeakError"],
-        "grids": {"precision": [
-            ("single", {}),
-            ("double", {"precision": "double"}),
-            ("single, tolerance 1e-4", {"tolerance": 1e-4}),
-            ("single, Jacobi", {"preconditioner": "Jacobi"}),
-        ],
+        "controlDict": ["deltaT 6e-4;"] + SLOSHING_HISTORY["controlDict"],
+        "grids": {
+            "precision": SLOSHING_HISTORY_GRID,
             # The driver's own test of a case with a reference run, on an OpenCL device: 20 steps.
-            "smoke": [("single", {}), ("double", {"precision": "double"})]},
+            "smoke": SLOSHING_HISTORY_GRID[:2],
+        },
         "smokeEndTime": 0.012,
         # Single against double over 20 steps differ by ~2e-5 of the peak: a broken comparison (NaN, or the
         # runs' probes mixed up) fails these.
