@@ -5,35 +5,31 @@
 # With -DOPENCL=ON also sloshing3DCoarse's smoke grid on PoCL: single and
 # double, 20 steps, each compared with its double reference run.
 #   cmake -DDRIVER=... -DSOLVER=... -DMETRICS=... -DOUT=... [-DOPENCL=ON] -P RunTimeVsErrorSmoke.cmake
-file(REMOVE_RECURSE ${OUT})
-execute_process(COMMAND ${DRIVER} hydrostaticTank2D --grid smoke --devices cpu --solver ${SOLVER}
-                        --metrics ${METRICS} --out ${OUT} --work ${OUT}/work --check-bounds
-                RESULT_VARIABLE status)
-if(NOT status EQUAL 0)
-  message(FATAL_ERROR "runTimeVsError failed (${status})")
-endif()
-foreach(file hydrostaticTank2D.csv hydrostaticTank2D-pressureError.png hydrostaticTank2D-pressureNoise.png
-             hydrostaticTank2D-spuriousSpeedRatio.png)
-  if(NOT EXISTS ${OUT}/${file})
-    message(FATAL_ERROR "runTimeVsError wrote no ${file}")
-  endif()
-endforeach()
-file(STRINGS ${OUT}/hydrostaticTank2D.csv rows)
-list(LENGTH rows count)
-if(NOT count EQUAL 3)
-  message(FATAL_ERROR "hydrostaticTank2D.csv has ${count} lines, not a header and 2 runs")
-endif()
 
-if(OPENCL)
-  execute_process(COMMAND ${DRIVER} sloshing3DCoarse --grid smoke --devices pocl --solver ${SOLVER}
+# A case's smoke grid on `device`: the driver's bounds check, then each of the files, and the CSV's header
+# and 2 runs.
+function(smoke_case case device)
+  execute_process(COMMAND ${DRIVER} ${case} --grid smoke --devices ${device} --solver ${SOLVER}
                           --metrics ${METRICS} --out ${OUT} --work ${OUT}/work --check-bounds
                   RESULT_VARIABLE status)
   if(NOT status EQUAL 0)
-    message(FATAL_ERROR "runTimeVsError sloshing3DCoarse failed (${status})")
+    message(FATAL_ERROR "runTimeVsError ${case} failed (${status})")
   endif()
-  file(STRINGS ${OUT}/sloshing3DCoarse.csv rows)
+  foreach(file ${case}.csv ${ARGN})
+    if(NOT EXISTS ${OUT}/${file})
+      message(FATAL_ERROR "runTimeVsError wrote no ${file}")
+    endif()
+  endforeach()
+  file(STRINGS ${OUT}/${case}.csv rows)
   list(LENGTH rows count)
   if(NOT count EQUAL 3)
-    message(FATAL_ERROR "sloshing3DCoarse.csv has ${count} lines, not a header and 2 runs")
+    message(FATAL_ERROR "${case}.csv has ${count} lines, not a header and 2 runs")
   endif()
+endfunction()
+
+file(REMOVE_RECURSE ${OUT})
+smoke_case(hydrostaticTank2D cpu hydrostaticTank2D-pressureError.png hydrostaticTank2D-pressureNoise.png
+           hydrostaticTank2D-spuriousSpeedRatio.png)
+if(OPENCL)
+  smoke_case(sloshing3DCoarse pocl sloshing3DCoarse-pressureHistoryRMS.png sloshing3DCoarse-pressurePeakError.png)
 endif()
