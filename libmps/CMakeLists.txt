@@ -41,6 +41,7 @@ add_library(mps
   run/TimeControl.cpp
   run/FunctionObjects.cpp
   run/TimeWindowMean.cpp
+  run/StopSignals.cpp
   run/Simulation.cpp
 )
 target_include_directories(mps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

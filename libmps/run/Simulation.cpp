@@ -18,6 +18,7 @@
 #include "run/FunctionObjects.hpp"
 #include "run/LostParticles.hpp"
 #include "run/StepVerdict.hpp"
+#include "run/StopSignals.hpp"
 #include "run/TimeControl.hpp"
 
 namespace mps {
@@ -59,6 +60,8 @@ class Run {
     void reportStop(const std::string& line);
     // Stops the run as diverged, with the last good state written.
     int stopWithGoodState();
+    // Stops the run at the end of a step, as `signal` asked, with its state written.
+    int stopOnSignal(int signal);
     // Takes the fluid particles that left the domain in the step to `time` out of the run; false,
     // with the reason reported, if that would lose more than maxLostFraction allows.
     bool takeOutLostParticles(const StepReport& report, double time);
@@ -311,7 +314,21 @@ bool Run::takeOutLostParticles(const StepReport& report, double time) {
     return true;
 }
 
+int Run::stopOnSignal(int signal) {
+    if (clock_->time() > lastWritten_) {
+        backend_->getState(particles_);
+        write(clock_->time());
+    }
+    std::ostringstream line;
+    line << "Stopped by " << StopSignals::name(signal) << " at time " << clock_->time() << " (step "
+         << clock_->step() << "): the state is written, and `startFrom latestTime;` goes on from it";
+    reportStop(line.str());
+    logTimes();
+    return 128 + signal;  // as a shell reports a command that a signal ended
+}
+
 int Run::loop() {
+    const StopSignals stops;
     wallStart_ = std::chrono::steady_clock::now();
     log_ << "Starting time loop\n\n";
     while (!clock_->finished()) {
@@ -364,6 +381,7 @@ int Run::loop() {
             write(clock_->time());
         }
         logProgress(clock_->finished());
+        if (const int signal = stops.received(); signal && !clock_->finished()) return stopOnSignal(signal);
     }
     log_ << "\n";
     if (const std::size_t lost = lost_->lostSoFar(particles_))

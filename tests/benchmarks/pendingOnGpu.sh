@@ -202,7 +202,7 @@ if [[ "$sections" == *" 9 "* ]]; then
 fi
 if [[ "$sections" == *" 10 "* ]]; then
     echo "== 10. the residual's read into pinned memory or not, no profile"
-    for round in 1 2; do
+    for round in $(seq 1 "$rounds"); do
         for pinned in 1 0; do
             for case in sloshing3D hydrostaticTank2D; do
                 echo -n "round $round, pinned $pinned, $case: "
@@ -215,12 +215,12 @@ if [[ "$sections" == *" 10 "* ]]; then
 fi
 if [[ "$sections" == *" 11 "* ]]; then
     echo "== 11. the cells' particles in the column's order or not, the seed tank to 0.03 s, launch profile on"
-    for round in 1 2; do
+    for round in $(seq 1 "$rounds"); do
         for order in 0 1; do
             echo -n "round $round, column order $order: "
             CLMPS_COLUMN_ORDER=$order tests/benchmarks/pressureSolvers.sh "$now" tutorials/sloshing3D \
                 "/tmp/column-$order" "-,-,-" -endTime 0.03 | grep -E "particles|rror"
-            [ "$round" = 2 ] && grep -E "^ +(fillRows|numberDensity|pressureSource|correctByPressure|explicitStep|rankWithinCells|collide) " \
+            [ "$round" = "$rounds" ] && grep -E "^ +(fillRows|numberDensity|pressureSource|correctByPressure|explicitStep|rankWithinCells|collide) " \
                 "/tmp/column-$order/-_-_-/log.mpsSolver"
         done
     done

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <csignal>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -149,6 +150,57 @@ TEST(RunOutput, FixedStepRestartIsExact) {
     double raised = 0;
     for (std::size_t i = 0; i < pressures[0].size(); ++i) raised += pressures[1][i] - pressures[0][i];
     EXPECT_GT(raised / pressures[0].size(), 1.0);  // Pa, on average
+}
+
+namespace {
+
+// The reference, sent SIGINT in its `at`-th pressure correction, as Ctrl-C or `timeout` would.
+class InterruptedBackend : public ReferenceBackend {
+  public:
+    InterruptedBackend(const StepConstants& k, int at) : ReferenceBackend(k), at_(at) {}
+    void correctByPressure(double dt) override {
+        ReferenceBackend::correctByPressure(dt);
+        if (++corrections_ == at_) std::raise(SIGINT);
+    }
+
+  private:
+    int at_, corrections_ = 0;
+};
+
+}  // namespace
+
+// A run told to stop ends its step, writes its state off the write schedule
+// and exits as the signal asked; going on from that state gives the run that
+// was never stopped, bit for bit, and the handlers are gone after the run.
+TEST(RunOutput, ARunStoppedBySigintWritesItsStateAndGoesOnExactly) {
+    auto files = test::smallCase2D();
+    files["system/controlDict"] =
+        "startFrom latestTime;\nendTime 0.0069;\ndeltaT 3e-4;\nwriteControl timeStep;\nwriteInterval 10;\n"
+        "backend { type cpu; }\n";
+    auto whole = test::writeCase("run-signal-whole", files);
+    ASSERT_EQ(run(whole), Success);
+    auto split = test::writeCase("run-signal-split", files);
+    Case c = readCase(split);
+    std::ostringstream out;
+    const int status = runSimulation(
+        c, [](const StepConstants& k, std::ostream&) { return std::make_unique<InterruptedBackend>(k, 7); }, out);
+    ASSERT_EQ(status, 128 + SIGINT) << out.str();
+    EXPECT_NE(out.str().find("Stopped by SIGINT at time 0.0021 (step 7): the state is written"), std::string::npos)
+        << out.str();
+    EXPECT_EQ(readRestart(*latestRestart(split)).step, 7);  // not step 0, the last on the schedule
+    EXPECT_EQ(std::signal(SIGINT, SIG_DFL), SIG_DFL);       // the run put the handler before it back
+
+    std::string log;
+    ASSERT_EQ(run(split, &log), Success) << log;
+    RestartState a = readRestart(*latestRestart(whole)), b = readRestart(*latestRestart(split));
+    EXPECT_EQ(a.step, 23);
+    EXPECT_EQ(b.step, 23);
+    EXPECT_EQ(a.time, b.time);
+    for (std::size_t i = 0; i < a.particles.size(); ++i) {  // bit for bit
+        ASSERT_EQ(a.particles.x[i], b.particles.x[i]);
+        ASSERT_EQ(a.particles.y[i], b.particles.y[i]);
+        ASSERT_EQ(a.particles.p[i], b.particles.p[i]);
+    }
 }
 
 TEST(RunOutput, RestartContinuesExactlyWhereTheFirstRunStopped) {
