@@ -84,6 +84,10 @@ class OpenClBackend : public Backend {
     }
 
     void getState(Particles& s) override { particles_->download(s, constants().model.n0NumberDensity); }
+    void resume(const std::vector<MotionState>& motions, double largestSpeed) override {
+        lastMotions_ = motions;
+        largestSpeed_ = std::isfinite(largestSpeed) ? largestSpeed : std::numeric_limits<double>::infinity();
+    }
     void keepGoodState() override { particles_->keep(); }
     void restoreGoodState() override {
         particles_->restore();

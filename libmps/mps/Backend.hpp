@@ -30,6 +30,13 @@ class Backend : public ParticleSampler {
     virtual void setState(const Particles& particles) = 0;
     // Fills position, velocity, pressure, n and surface; type, id and home positions are unchanged.
     virtual void getState(Particles& particles) = 0;
+    // After setState, for a run that goes on from a restart: the motions at its time and the largest fluid
+    // speed of the step that ended there. A backend that bounds how far the next step moves the particles by
+    // the last step takes them, so that the resumed run makes the choices the run that went on made.
+    virtual void resume(const std::vector<MotionState>& motions, double largestSpeed) {
+        (void)motions;
+        (void)largestSpeed;
+    }
 
     // Advances from t to t + dt; `motions` holds each motion's state at t + dt.
     StepReport advance(double dt, const std::vector<MotionState>& motions);

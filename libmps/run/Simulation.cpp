@@ -153,6 +153,7 @@ void Run::start(const BackendFactory& makeBackend) {
     }
     firstStep_ = clock_->step();
     backend_->setState(particles_);
+    if (restart) backend_->resume(motionStates(case_, restart->time), restart->maxSpeed);
     backend_->getState(particles_);  // n and surface of the initial state
     backend_->keepGoodState();
     fs::create_directories(case_.dir / "VTK");

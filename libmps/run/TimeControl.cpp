@@ -62,11 +62,13 @@ double TimeControl::nextDeltaT(double maxSpeed) {
     // so that a run stopped there and resumed takes the same steps as one that
     // goes on. An end between one and two steps away is reached in two equal
     // steps: no step is shorter than half of deltaT, whose pressure source
-    // (1/dt^2) would throw the particles.
+    // (1/dt^2) would throw the particles. An end two steps away within
+    // rounding is two whole steps away, so that a run stopped there takes the
+    // steps that a run going on past it takes.
     const double toEnd = control_.endTime - time_;
     if (toEnd < dt * (1 - endTolerance))
         dt = toEnd;
-    else if (toEnd > dt * (1 + endTolerance) && toEnd < 2 * dt)
+    else if (toEnd > dt * (1 + endTolerance) && toEnd < 2 * dt * (1 - endTolerance))
         dt = 0.5 * toEnd;
     stepTaken_ = dt;
     courant_ = maxSpeed * dt / spacing_;

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <map>
 #include <random>
 #include <sstream>
@@ -18,6 +19,7 @@
 #include "OpenClDevices.hpp"
 #include "ProgramOptions.hpp"
 #include "TestCase.hpp"
+#include "io/RestartState.hpp"
 #include "mps/PressureSolver.hpp"
 #include "mps/ReferenceBackend.hpp"
 
@@ -701,6 +703,55 @@ TEST(OpenClBackend, TakesOutTheSameLostParticlesAsTheReference) {
         EXPECT_EQ(rows[0][r][1], rows[1][r][1]);  // id
         for (int k = 2; k < 8; ++k) EXPECT_NEAR(rows[0][r][k], rows[1][r][k], 1e-6);
     }
+}
+
+// A restart goes on bit for bit on the device too, in a shaken tank whose
+// pairs collide in every step (collision distance 0.9 l0). It failed when a
+// run stopped at its end time took its last two steps as two halves of a
+// rounding less than two steps (TimeControl), so that the state it wrote was
+// not the one the run that went on reached. (The writes are by run time, so
+// that the run that goes on lands on 0.01 s exactly, as the stopped one does:
+// a fixed step's time adds up rounding.) The resumed device also takes the
+// last step's speed and the walls' place (Backend::resume), so that it leaves
+// out the collision's sort where the run that went on left it out; this case
+// does not tell the two apart, its sums being the same in either order.
+TEST(OpenClBackend, ARestartWhileParticlesCollideGoesOnBitForBit) {
+    auto files = test::smallCase2D();
+    files["system/particleDict"] =
+        "dimensions 2;\nspacing 0.01;\nregions {\n water { type fluid; shape box; min (0 0); max (0.08 0.05); }\n"
+        " tank { type wall; shape container; min (0 0); max (0.1 0.1); motion shake; }\n}\n";
+    files["constant/dynamicMotionDict"] =
+        "shake { type oscillatingLinear; amplitude (0.01 0.002 0); omega 30; phase -1.5707963; }\n";
+    files["system/mpsSchemes"] += "collision { enabled yes; distance 0.9; coefficient 0.2; }\n";
+    const auto control = [](double end) {
+        return "startFrom latestTime;\nendTime " + std::to_string(end) +
+               ";\ndeltaT 5e-4;\nwriteControl runTime;\nwriteInterval 0.005;\nbackend { type opencl; }\n";
+    };
+    const auto run = [](const std::filesystem::path& dir) {
+        Case c = readCase(dir);
+        std::ostringstream log;
+        const int status = runSimulation(c, [&](const StepConstants& k, std::ostream& l) {
+            return makeOpenClBackend(device(), k, {true}, l);
+        }, log);
+        EXPECT_EQ(status, Success) << log.str();
+    };
+    files["system/controlDict"] = control(0.03);  // 60 steps
+    const auto whole = test::writeCase("opencl-restart-whole", files);
+    run(whole);
+    files["system/controlDict"] = control(0.01);  // 20 steps, then on to 60
+    const auto split = test::writeCase("opencl-restart-split", files);
+    run(split);
+    std::ofstream(split / "system/controlDict", std::ios::trunc) << control(0.03);
+    run(split);
+    const RestartState a = readRestart(*latestRestart(whole)), b = readRestart(*latestRestart(split));
+    ASSERT_EQ(a.step, 60);
+    ASSERT_EQ(b.step, 60);
+    ASSERT_EQ(a.particles.size(), b.particles.size());
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < a.particles.size(); ++i)
+        differ += a.particles.x[i] != b.particles.x[i] || a.particles.y[i] != b.particles.y[i] ||
+                  a.particles.u[i] != b.particles.u[i] || a.particles.p[i] != b.particles.p[i];
+    EXPECT_EQ(differ, 0u);
 }
 
 TEST(OpenClBackend, UnknownPlatformIsAClearError) {
