@@ -174,7 +174,7 @@ __kernel __attribute__((reqd_work_group_size(FILL_GROUP, 1, 1))) void fillRows(
         for (int k = 0; inEquation && k < columns; ++k) {
             if (!listed) {
                 walkColumn(k, cx, cy, cz, nx, ny, nz, cellStart, &begin, &end);
-#ifdef COLUMN_ORDER
+#if defined(COLUMN_ORDER) && !defined(FILL_ROWS_WHOLE_COLUMNS)
                 trimRun(COLUMN_AXIS_, COLUMN_AT_(xi, yi, zi), cellSize, &begin, &end);
 #endif
             }
@@ -197,7 +197,7 @@ __kernel __attribute__((reqd_work_group_size(FILL_GROUP, 1, 1))) void fillRows(
                 end = nearCount[i];
             } else {
                 walkColumn(k, cx, cy, cz, nx, ny, nz, cellStart, &m0, &end);
-#ifdef COLUMN_ORDER
+#if defined(COLUMN_ORDER) && !defined(FILL_ROWS_WHOLE_COLUMNS)
                 trimRun(COLUMN_AXIS_, COLUMN_AT_(xi, yi, zi), cellSize, &m0, &end);
 #endif
             }

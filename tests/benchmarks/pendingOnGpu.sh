@@ -66,9 +66,13 @@
 #    ~0.5, pressureSource 1.38 -> ~1.0, correctByPressure 1.25 -> ~0.9, explicitStep 0.86 -> ~0.6: the step ~-2 ms.
 #    The risk: on PoCL in a GPU's layout (damBreak3D at 0.04 m) it was slower (fillRows +33 %, numberDensity
 #    +20 %), the searches breaking the work-group's vectors; a warp may pay the same for its divergent searches.
+# 12. the column order for every walk but fillRows (CLMPS_COLUMN_ORDER=2: fillRows walks its columns whole): the
+#    seed tank, launch profile on, 0 then 2. Section 11 measured on an H200 (RESULTS.md, "the seed's tank at its
+#    resolution for 10 s"): the one-work-item walks -1.23 ms a step, fillRows +1.77 ms. Predicted: fillRows as with
+#    0 (2.90 ms), the other walks as with 1, the step 24.1 -> ~22.9 ms with the profile.
 # Sections to run: the arguments (default 1 5; then 2 3, then 4, each a call of its own). Measured (RESULTS.md,
 # 2026-12-24): 1, 5 and (in the afternoon) 2, 3 on an H200, 4 on an H100; in the evening 1, 6, 7, 8, 9 on an H200;
-# 10 and 11 not yet.
+# 10 and 11 (night, with the 10 s seed-tank run), 12 not yet.
 set -uo pipefail
 sections=" ${*:-1 5} "
 rounds=${ROUNDS:-2}  # ROUNDS=1: each run once, where the device time is short (the launch profile still times each kernel)
@@ -217,6 +221,18 @@ if [[ "$sections" == *" 11 "* ]]; then
     echo "== 11. the cells' particles in the column's order or not, the seed tank to 0.03 s, launch profile on"
     for round in $(seq 1 "$rounds"); do
         for order in 0 1; do
+            echo -n "round $round, column order $order: "
+            CLMPS_COLUMN_ORDER=$order tests/benchmarks/pressureSolvers.sh "$now" tutorials/sloshing3D \
+                "/tmp/column-$order" "-,-,-" -endTime 0.03 | grep -E "particles|rror"
+            [ "$round" = "$rounds" ] && grep -E "^ +(fillRows|numberDensity|pressureSource|correctByPressure|explicitStep|rankWithinCells|collide) " \
+                "/tmp/column-$order/-_-_-/log.mpsSolver"
+        done
+    done
+fi
+if [[ "$sections" == *" 12 "* ]]; then
+    echo "== 12. the column order for all walks but fillRows or not, the seed tank to 0.03 s, launch profile on"
+    for round in $(seq 1 "$rounds"); do
+        for order in 0 2; do
             echo -n "round $round, column order $order: "
             CLMPS_COLUMN_ORDER=$order tests/benchmarks/pressureSolvers.sh "$now" tutorials/sloshing3D \
                 "/tmp/column-$order" "-,-,-" -endTime 0.03 | grep -E "particles|rror"

@@ -572,11 +572,12 @@ TEST(OpenClBackend, StepsInTheGpuLayoutMatchTheReference) {
     CaseSetup tank = multigrid(CaseSetup(test::writeCase("opencl-3d-gpu-layout", movingTank3D())), "CG");
     tank.k.model.solver.multigrid = multigridDefaults("coarseFirst");
     // With the lists, then with every level of the 3D hierarchy in its own launches, as a large case's (the
-    // fused ones of one sweep), then with the cells' particles in the column's order (the walks search the runs).
+    // fused ones of one sweep), then with the cells' particles in the column's order (the walks search the runs;
+    // 2: all but fillRows, which walks its columns whole).
     for (const auto& [variable, value] : {std::pair{"CLMPS_NEAR_LISTS", "1"},
                                           std::pair{"CLMPS_MULTIGRID_ONE_LAUNCH_CELLS", "0"},
-                                          std::pair{"CLMPS_COLUMN_ORDER", "1"}}) {
-        SCOPED_TRACE(variable);
+                                          std::pair{"CLMPS_COLUMN_ORDER", "1"}, std::pair{"CLMPS_COLUMN_ORDER", "2"}}) {
+        SCOPED_TRACE(std::string(variable) + "=" + value);
         const ScopedEnvironment setting(variable, value);
         const Difference t = runBoth(tank, 30, 5e-4, "double");
         EXPECT_LT(t.position, 1e-9);
