@@ -217,10 +217,11 @@ if [[ "$sections" == *" 10 "* ]]; then
         done
     done
 fi
-if [[ "$sections" == *" 11 "* ]]; then
-    echo "== 11. the cells' particles in the column's order or not, the seed tank to 0.03 s, launch profile on"
+# The seed tank to 0.03 s with CLMPS_COLUMN_ORDER at each of ORDERS in turns, launch profile on, the walks' kernels
+# of the last round.
+column_order_runs() {  # ORDERS...
     for round in $(seq 1 "$rounds"); do
-        for order in 0 1; do
+        for order in "$@"; do
             echo -n "round $round, column order $order: "
             CLMPS_COLUMN_ORDER=$order tests/benchmarks/pressureSolvers.sh "$now" tutorials/sloshing3D \
                 "/tmp/column-$order" "-,-,-" -endTime 0.03 | grep -E "particles|rror"
@@ -228,19 +229,13 @@ if [[ "$sections" == *" 11 "* ]]; then
                 "/tmp/column-$order/-_-_-/log.mpsSolver"
         done
     done
-fi
-if [[ "$sections" == *" 12 "* ]]; then
-    echo "== 12. the column order for all walks but fillRows or not, the seed tank to 0.03 s, launch profile on"
-    for round in $(seq 1 "$rounds"); do
-        for order in 0 2; do
-            echo -n "round $round, column order $order: "
-            CLMPS_COLUMN_ORDER=$order tests/benchmarks/pressureSolvers.sh "$now" tutorials/sloshing3D \
-                "/tmp/column-$order" "-,-,-" -endTime 0.03 | grep -E "particles|rror"
-            [ "$round" = "$rounds" ] && grep -E "^ +(fillRows|numberDensity|pressureSource|correctByPressure|explicitStep|rankWithinCells|collide) " \
-                "/tmp/column-$order/-_-_-/log.mpsSolver"
-        done
-    done
-fi
+}
+[[ "$sections" == *" 11 "* ]] &&
+    echo "== 11. the cells' particles in the column's order or not, the seed tank to 0.03 s, launch profile on" &&
+    column_order_runs 0 1
+[[ "$sections" == *" 12 "* ]] &&
+    echo "== 12. the column order for all walks but fillRows or not, the seed tank to 0.03 s, launch profile on" &&
+    column_order_runs 0 2
 if [[ "$sections" == *" 4 "* ]]; then
     echo "== 4. the cost of each option, the seed tank for 50 steps"
     for round in $(seq 1 "$rounds"); do
