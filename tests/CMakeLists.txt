@@ -126,7 +126,8 @@ mps_test(validation_tests validation
   validation/LongRunMetricsTest.cpp
   validation/PressureHistoryMetricsTest.cpp
   validation/MovingProbeValidationTest.cpp
-  validation/FreeSloshingValidationTest.cpp)
+  validation/FreeSloshingValidationTest.cpp
+  validation/ResonantTankValidationTest.cpp)
 target_link_libraries(validation_tests PRIVATE mps_metrics)
 if(MPS_WITH_OPENCL)
   target_link_libraries(validation_tests PRIVATE mps_opencl)

@@ -1,0 +1,73 @@
+// Issue 11's pressure flip in resonant sloshing: the seed's tank in 2D (0.79
+// m long, water 0.144 m deep, x = -A cos(omega t) at the first resonance, A
+// = 0.0575 m), at l0 = 0.01 m and the seed's dt, a probe 0.05 m above the
+// floor riding the tank. With the seed's radii, the gradient (and with it the
+// source's divergence) over 2.1 l0 against the Laplacian over 3.5 l0, its
+// pressure over 0.5-1 s is 0 in 15-17 % of the steps (a negative solution
+// clamped) and about twice its value in others: std/mean 0.85-0.87, in
+// single and double. With the gradient over the Laplacian's 3.5 l0 there is
+// no zero sample and std/mean is 0.19, what the sloshing itself gives
+// (tests/benchmarks/RESULTS.md, "the seed's tank at its resolution for 10 s").
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "TestCase.hpp"
+#include "ValidationRun.hpp"
+#include "metrics/SampleStatistics.hpp"
+
+using namespace mps;
+using namespace mps::test;
+
+namespace {
+
+std::map<std::string, std::string> resonantTank(const std::string& radii) {
+    return {
+        {"system/controlDict",
+         "endTime 1.0;\ndeltaT 1.5e-4;\nwriteControl runTime;\nwriteInterval 1;\nbackend { type cpu; }\n"
+         "functions { inside { type probes; fields (p); probeLocations ((0.3 0.05 0)); motion tank; } }\n"},
+        {"system/mpsSchemes",
+         "kernel improved;\nradii " + radii +
+             "\npressureSource { type mixed; gamma 0.01; }\nsurfaceDetection { type asymmetry; beta 0.97; "
+             "alpha 0.9; }\npressureGradient { type minimum; }\ncollision { enabled yes; distance 0.5; "
+             "coefficient 0.2; }\n"},
+        {"system/mpsSolution", "solvers { p { solver CG; preconditioner Jacobi; tolerance 1e-6; } }\n"},
+        {"system/particleDict",
+         "dimensions 2;\nspacing 0.01;\nregions {\n"
+         "  water { type fluid; shape box; min (0 0); max (0.79 0.144); }\n"
+         "  tank { type wall; shape container; min (0 0); max (0.79 1.0); wallLayers 2; dummyLayers 2; "
+         "motion tank; }\n}\n"},
+        {"constant/dynamicMotionDict",
+         "tank { type oscillatingLinear; amplitude (0.0575 0 0); omega 4.49; phase -1.5707963; }\n"},
+        {"constant/transportProperties", "rho 1000;\nnu 1e-6;\n"},
+        {"constant/g", "value (0 -9.81 0);\n"},
+    };
+}
+
+}  // namespace
+
+class ResonantTank2D : public testing::TestWithParam<std::string> {};
+
+TEST_P(ResonantTank2D, WithTheGradientOverTheLaplaciansRadiusThePressureDoesNotFlip) {
+    const TutorialRun run =
+        runCase(writeCase("resonant-tank-" + GetParam(),
+                          resonantTank("{ numberDensity 2.1; gradient 3.5; laplacian 3.5; }")),
+                GetParam());
+    ASSERT_EQ(run.status, 0) << run.log.substr(run.log.size() > 3000 ? run.log.size() - 3000 : 0);
+    const metrics::Series inside = metrics::readSeries(run.dir, "inside", "p");
+    std::vector<double> p;
+    for (std::size_t row = 0; row < inside.time.size(); ++row)
+        if (inside.time[row] > 0.5) p.push_back(inside.columns[0][row]);
+    ASSERT_GT(p.size(), 3000u) << "the run must reach 1 s";
+    const metrics::SampleStatistics s = metrics::sampleStatistics(p);
+    std::printf("resonant tank on %s: the inside probe over (0.5, 1] s: mean %.0f Pa, std/mean %.2f, %.1f %% zero "
+                "samples\n",
+                run.backend.c_str(), s.mean, s.noise, 100 * s.zeroFraction);
+    EXPECT_LT(s.zeroFraction, 0.02);
+    EXPECT_LT(s.noise, 0.4);
+    EXPECT_GT(s.mean, 600);  // rho g times ~0.09 m of water above it, give or take the wave
+}
+
+INSTANTIATE_TEST_SUITE_P(OnEveryBackend, ResonantTank2D, testing::ValuesIn(validationBackends()),
+                         [](const testing::TestParamInfo<std::string>& info) { return info.param; });
