@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "io/TimeName.hpp"
 #include "run/TimeControl.hpp"
 
 using mps::ControlSettings;
@@ -130,4 +131,30 @@ TEST(TimeControl, AStepTooSmallForTheRunToEndThrows) {
     EXPECT_NO_THROW(clock.nextDeltaT(1e3));  // 2e-6 s: 5e5 steps would be left, allowed
     // 0.2 * 0.01 / 3e6 = 6.7e-10 s, below 1 s / 1e9 steps.
     EXPECT_THROW(clock.nextDeltaT(3e6), mps::TimeStepCollapse);
+}
+
+// A fixed step's time adds up rounding: 18 steps of 5e-4 s end a rounding
+// short of 0.009 s, so 0.01 s is a rounding less than two steps away. Those
+// two are whole steps, as a run going on past 0.01 s takes them, not halves
+// of what is left: a run stopped at its end then writes the state the run
+// that goes on has there.
+TEST(TimeControl, AnEndTwoStepsAwayWithinRoundingIsTwoWholeSteps) {
+    ControlSettings c;
+    c.endTime = 0.01;
+    c.deltaT = 5e-4;
+    std::vector<double> steps;
+    writeTimes(c, 0, &steps);
+    ASSERT_EQ(steps.size(), 20u);
+    for (double dt : steps) EXPECT_EQ(dt, 5e-4);
+}
+
+// Folder and file names: the shortest form in 10 significant digits, so that
+// a fixed step's rounding (6.96209999999 after 46,414 steps of 1.5e-4 s) does
+// not show in the name of a restart's postProcessing folder.
+TEST(TimeName, IsShortAndLeavesOutAFixedStepsRounding) {
+    EXPECT_EQ(mps::timeName(0), "0");
+    EXPECT_EQ(mps::timeName(0.05), "0.05");
+    EXPECT_EQ(mps::timeName(1.25e-5), "1.25e-05");
+    EXPECT_EQ(mps::timeName(6.96209999999), "6.9621");
+    EXPECT_EQ(mps::timeName(3.2106), "3.2106");
 }
