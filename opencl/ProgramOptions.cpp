@@ -83,13 +83,11 @@ std::size_t oneGroupFor(const cl::Device& device) {
 // The cells' particles by the column's axis on GPUs (COLUMN_ORDER of grid.cl), so that the walks take ~2/3 of
 // the candidates: CLMPS_COLUMN_ORDER=1, for the benchmarks. On an H200 the one-work-item walks gained 20-38 %
 // and fillRows lost 61 % to its searches (RESULTS.md): CLMPS_COLUMN_ORDER=2 keeps fillRows on whole columns.
-bool columnOrderOnGpus() {
+// The setting: 0 (unset or "0"), 2 ("2"), else 1.
+int columnOrderOnGpus() {
     const char* value = std::getenv("CLMPS_COLUMN_ORDER");
-    return value != nullptr && std::string(value) != "0";
-}
-bool fillRowsWholeColumns() {
-    const char* value = std::getenv("CLMPS_COLUMN_ORDER");
-    return value != nullptr && std::string(value) == "2";
+    if (value == nullptr || std::string(value) == "0") return 0;
+    return std::string(value) == "2" ? 2 : 1;
 }
 
 std::size_t countFromEnvironment(const char* name, std::size_t fallback) {
@@ -122,8 +120,9 @@ std::string buildOptions(const StepConstants& k, const ProgramFeatures& f, bool 
     else if (nearListsOnGpus())
         o << " -DNEAR_CAPACITY=" << nearCapacityFor(k) << " -DNEAR_BLOCK=32";
     if (rowLanes > 1 && productBatchesOnGpus()) o << " -DPRODUCT_BATCHES";
-    if (rowLanes > 1 && columnOrderOnGpus()) o << " -DCOLUMN_ORDER";
-    if (rowLanes > 1 && fillRowsWholeColumns()) o << " -DFILL_ROWS_WHOLE_COLUMNS";
+    const int columnOrder = rowLanes > 1 ? columnOrderOnGpus() : 0;
+    if (columnOrder > 0) o << " -DCOLUMN_ORDER";
+    if (columnOrder == 2) o << " -DFILL_ROWS_WHOLE_COLUMNS";
     if (rowLanes > 1)  // a level-1 cell's block: its 3^DIM stencil entries, a work-item each, in a power of two
         o << " -DFILL_GROUP=" << fillGroupFor(workGroup, rowLanes) << " -DONE_GROUP=" << oneGroup
           << " -DCELL_BLOCK=" << (k.dimensions == 3 ? 32 : 16);
