@@ -105,9 +105,7 @@ void expectWithinBounds(const metrics::MartinMoyce& c) {
 void expectWallPressureWithoutFlip(const TutorialRun& run) {
     const metrics::Series wall = metrics::readSeries(run.dir, "wallPressure", "p");
     for (const auto& [from, to] : {std::pair{0.4, 0.7}, std::pair{0.7, 0.9}}) {
-        std::vector<double> p;
-        for (std::size_t row = 0; row < wall.time.size(); ++row)
-            if (wall.time[row] > from && wall.time[row] <= to) p.push_back(wall.columns[0][row]);
+        const std::vector<double> p = metrics::samplesWithin(wall, 0, from, to);
         ASSERT_GT(p.size(), 100u) << "the run must reach " << to << " s";
         const metrics::SampleStatistics w = metrics::sampleStatistics(p);
         std::printf("  wall probe over (%.1f, %.1f] s: mean %.0f Pa, std/mean %.2f, %.1f %% zero samples (%d)\n", from,

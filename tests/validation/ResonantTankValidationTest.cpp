@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <limits>
 
 #include "TestCase.hpp"
 #include "ValidationRun.hpp"
@@ -56,9 +57,7 @@ TEST_P(ResonantTank2D, WithTheGradientOverTheLaplaciansRadiusThePressureDoesNotF
                 GetParam());
     ASSERT_EQ(run.status, 0) << run.log.substr(run.log.size() > 3000 ? run.log.size() - 3000 : 0);
     const metrics::Series inside = metrics::readSeries(run.dir, "inside", "p");
-    std::vector<double> p;
-    for (std::size_t row = 0; row < inside.time.size(); ++row)
-        if (inside.time[row] > 0.5) p.push_back(inside.columns[0][row]);
+    const std::vector<double> p = metrics::samplesWithin(inside, 0, 0.5, std::numeric_limits<double>::infinity());
     ASSERT_GT(p.size(), 3000u) << "the run must reach 1 s";
     const metrics::SampleStatistics s = metrics::sampleStatistics(p);
     std::printf("resonant tank on %s: the inside probe over (0.5, 1] s: mean %.0f Pa, std/mean %.2f, %.1f %% zero "

@@ -102,6 +102,13 @@ const RegionSettings& fluidRegion(const Case& c) {
     throw std::runtime_error("the case has no fluid region");
 }
 
+std::vector<double> samplesWithin(const Series& s, std::size_t column, double from, double to) {
+    std::vector<double> values;
+    for (std::size_t row = 0; row < s.time.size(); ++row)
+        if (s.time[row] > from && s.time[row] <= to) values.push_back(s.columns[column][row]);
+    return values;
+}
+
 const FunctionObjectSettings& functionObject(const Case& c, const std::string& name, const std::string& type) {
     for (const auto& f : c.control.functions)
         if (f.name == name && (type.empty() || f.type == type)) return f;

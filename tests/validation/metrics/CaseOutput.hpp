@@ -31,6 +31,9 @@ struct Series {
 // postProcessing/<name>/<t0>/<field>, the start folders of a restarted run joined in time.
 Series readSeries(const std::filesystem::path& dir, const std::string& name, const std::string& field);
 
+// The values of `column` at the times in (from, to].
+std::vector<double> samplesWithin(const Series& s, std::size_t column, double from, double to);
+
 // The fastest fluid speed of any step, from the log's "max fluid speed" lines (NaN where there are none).
 double largestFluidSpeed(const std::string& log);
 
