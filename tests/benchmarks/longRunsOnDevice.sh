@@ -10,14 +10,16 @@
 # objects, the logs less the per-step lines, the last lines) is packed into
 # OUT/runs.tar.gz at every call. Not timed: runTimeVsError times runs one at
 # a time.
-#   [RUN_LIMIT=seconds] [WORK=build-device] [SCHEMES=lines TAG=name] [WRITE_INTERVAL=0.25 PURGE_WRITE=1] \
-#       longRunsOnDevice.sh OUT RUN...
+#   [RUN_LIMIT=seconds] [WORK=build-device] [SCHEMES=lines TAG=name] [FUNCTIONS=entries]
+#       [WRITE_INTERVAL=0.25 PURGE_WRITE=1] longRunsOnDevice.sh OUT RUN...
 #   RUN: CASE:SPACING:END[:PRECISION[:DT]], e.g. damBreak3D:0.0125:6 or
 #        sloshing3D:0.01:10:single:3e-4
 #   SCHEMES: lines appended to each new run's system/mpsSchemes (later keys
 #   win), e.g. "radii { numberDensity 3.5; gradient 3.5; laplacian 3.5; }";
 #   TAG: a suffix of the runs' folder names, so that they do not go on from
 #   the tutorial's runs.
+#   FUNCTIONS: function-object entries added to each new run's controlDict
+#   `functions`, e.g. an instantaneous probe beside the tutorial's windowed one.
 #   WRITE_INTERVAL, PURGE_WRITE: how often a new run writes its state, and how
 #   many it keeps (0: all, as caseMetrics longRun wants, to see the first).
 set -uo pipefail
@@ -49,6 +51,11 @@ run() {  # CASE SPACING END [PRECISION [DT]]
                 s/^purgeWrite .*/purgeWrite      ${PURGE_WRITE:-1};/" "$dir/system/controlDict"
         [ -n "$dt" ] && sed -i "s/^deltaT .*/deltaT          $dt;/" "$dir/system/controlDict"
         [ -n "${SCHEMES:-}" ] && printf '%s\n' "$SCHEMES" >> "$dir/system/mpsSchemes"
+        if [ -n "${FUNCTIONS:-}" ]; then  # after the opening brace of `functions`
+            awk -v add="$FUNCTIONS" '{ print } /^functions/ { f = 1 } f && /^\{/ { print add; f = 0 }' \
+                "$dir/system/controlDict" > "$dir/system/controlDict.new" &&
+                mv "$dir/system/controlDict.new" "$dir/system/controlDict"
+        fi
     fi
     local call=1
     while [ -e "$dir/log.mpsSolver.$call" ]; do call=$((call + 1)); done

@@ -5,8 +5,9 @@
 # case's grid on the GPU, starting from the CSVs of the repository so that
 # runs already made are not made again. The CSVs and plots go to RESULTS;
 # `runTimeVsError CASE --merge RESULTS/CASE.csv` adds them to the repository's.
-#   [RESULTS=/tmp/rtve-results] [TIMEOUT=300] [ONLY_MISSING=1] tests/benchmarks/runTimeVsError/onDevice.sh [CASE...]
-# (TIMEOUT: seconds a run may take; sloshing3D's runs need 600. ONLY_MISSING=1: only the points that the CSV
+#   [RESULTS=/tmp/rtve-results] [WORK=/tmp/runTimeVsError] [BUILD=/tmp/build-runTimeVsError] [TIMEOUT=300] [ONLY_MISSING=1] tests/benchmarks/runTimeVsError/onDevice.sh [CASE...]
+# (WORK: the runs' folders, kept where a later call of the same warm machine goes on, such as an ignored folder of
+# the checkout; a finished reference run is taken from there. TIMEOUT: seconds a run may take; sloshing3D's runs need 600. ONLY_MISSING=1: only the points that the CSV
 # has from no build on this device, where a call's time is short: a new build otherwise runs the grid from its
 # first point again.)
 set -uo pipefail
@@ -25,6 +26,6 @@ for csv in "$here"/*.csv; do [ -e "$results/$(basename "$csv")" ] || cp "$csv" "
 [ $# -gt 0 ] || set -- damBreak3D hydrostaticTank2D damBreak2D freeSloshing2D
 for case in "$@"; do
     "$here/runTimeVsError" "$case" --devices gpu --solver "$build/solvers/mpsSolver/mpsSolver" \
-        --metrics "$build/tests/caseMetrics" --out "$results" --work /tmp/runTimeVsError --timeout "${TIMEOUT:-300}" \
+        --metrics "$build/tests/caseMetrics" --out "$results" --work "${WORK:-/tmp/runTimeVsError}" --timeout "${TIMEOUT:-300}" \
         $([ "${ONLY_MISSING:-0}" != 0 ] && echo --only-missing)
 done
