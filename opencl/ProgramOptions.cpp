@@ -81,13 +81,14 @@ std::size_t oneGroupFor(const cl::Device& device) {
 }
 
 // The cells' particles by the column's axis on GPUs (COLUMN_ORDER of grid.cl), so that the walks take ~2/3 of
-// the candidates: CLMPS_COLUMN_ORDER=1, for the benchmarks. On an H200 the one-work-item walks gained 20-38 %
-// and fillRows lost 61 % to its searches (RESULTS.md): CLMPS_COLUMN_ORDER=2 keeps fillRows on whole columns.
-// The setting: 0 (unset or "0"), 2 ("2"), else 1.
+// the candidates. On an H200 the one-work-item walks gained 20-38 % and fillRows lost 61 % to its searches
+// (RESULTS.md), so by default (2) fillRows walks whole columns (FILL_ROWS_WHOLE_COLUMNS): the seed tank's step
+// 25.1 -> 24.1 ms on an H100. CLMPS_COLUMN_ORDER=0 (the cell's order) and =1 (fillRows searching too) are for
+// the benchmarks. The setting: 2 (unset or "2"), 0 ("0"), else 1.
 int columnOrderOnGpus() {
     const char* value = std::getenv("CLMPS_COLUMN_ORDER");
-    if (value == nullptr || std::string(value) == "0") return 0;
-    return std::string(value) == "2" ? 2 : 1;
+    if (value == nullptr || std::string(value) == "2") return 2;
+    return std::string(value) == "0" ? 0 : 1;
 }
 
 std::size_t countFromEnvironment(const char* name, std::size_t fallback) {

@@ -72,7 +72,8 @@
 #    0 (2.90 ms), the other walks as with 1, the step 24.1 -> ~22.9 ms with the profile.
 # Sections to run: the arguments (default 1 5; then 2 3, then 4, each a call of its own). Measured (RESULTS.md,
 # 2026-12-24): 1, 5 and (in the afternoon) 2, 3 on an H200, 4 on an H100; in the evening 1, 6, 7, 8, 9 on an H200;
-# 10 and 11 (night, with the 10 s seed-tank run), 12 not yet.
+# 10 and 11 (night, with the 10 s seed-tank run); 12 on an H100 (2026-12-24, late night: step 25.14 -> 24.05 ms, the
+# default since).
 set -uo pipefail
 sections=" ${*:-1 5} "
 rounds=${ROUNDS:-2}  # ROUNDS=1: each run once, where the device time is short (the launch profile still times each kernel)

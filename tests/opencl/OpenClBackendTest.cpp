@@ -115,8 +115,10 @@ static void expectEachParticleOnce(const CellOrder& order, const Particles& p) {
 
 // The cell sort's order: by cell, and by id inside a cell (sortWithinCells on CPU devices, rankWithinCells on GPUs),
 // so that a run does not depend on the order in which the atomics filled the cells. Ids shuffled against the
-// positions, and two runs of the sort: the same order.
+// positions, and two runs of the sort: the same order. (A GPU's layout orders by the column's axis by default:
+// CLMPS_COLUMN_ORDER=0 for the cell's order.)
 TEST(OpenClBackend, CellSortOrdersEachCellById) {
+    const ScopedEnvironment cellOrder("CLMPS_COLUMN_ORDER", "0");
     for (int dims : {2, 3}) {
         const StepConstants k = boxConstants(dims);
         std::mt19937 random(5);
@@ -572,11 +574,11 @@ TEST(OpenClBackend, StepsInTheGpuLayoutMatchTheReference) {
     CaseSetup tank = multigrid(CaseSetup(test::writeCase("opencl-3d-gpu-layout", movingTank3D())), "CG");
     tank.k.model.solver.multigrid = multigridDefaults("coarseFirst");
     // With the lists, then with every level of the 3D hierarchy in its own launches, as a large case's (the
-    // fused ones of one sweep), then with the cells' particles in the column's order (the walks search the runs;
-    // 2: all but fillRows, which walks its columns whole).
+    // fused ones of one sweep), then with the cells' particles in the cell's order (0) and with fillRows also
+    // searching the columns' runs (1): by default (2) every walk but fillRows searches them.
     for (const auto& [variable, value] : {std::pair{"CLMPS_NEAR_LISTS", "1"},
                                           std::pair{"CLMPS_MULTIGRID_ONE_LAUNCH_CELLS", "0"},
-                                          std::pair{"CLMPS_COLUMN_ORDER", "1"}, std::pair{"CLMPS_COLUMN_ORDER", "2"}}) {
+                                          std::pair{"CLMPS_COLUMN_ORDER", "0"}, std::pair{"CLMPS_COLUMN_ORDER", "1"}}) {
         SCOPED_TRACE(std::string(variable) + "=" + value);
         const ScopedEnvironment setting(variable, value);
         const Difference t = runBoth(tank, 30, 5e-4, "double");
