@@ -125,6 +125,7 @@ mps_test(validation_tests validation
   validation/HydrostaticValidationTest.cpp
   validation/LongRunMetricsTest.cpp
   validation/PressureHistoryMetricsTest.cpp
+  validation/SampleStatisticsTest.cpp
   validation/MovingProbeValidationTest.cpp
   validation/FreeSloshingValidationTest.cpp
   validation/ResonantTankValidationTest.cpp)

@@ -3,11 +3,13 @@
 // = 0.0575 m), at l0 = 0.01 m and the seed's dt, a probe 0.05 m above the
 // floor riding the tank. With the seed's radii, the gradient (and with it the
 // source's divergence) over 2.1 l0 against the Laplacian over 3.5 l0, its
-// pressure over 0.5-1 s is 0 in 15-17 % of the steps (a negative solution
-// clamped) and about twice its value in others: std/mean 0.85-0.87, in
-// single and double. With the gradient over the Laplacian's 3.5 l0 there is
-// no zero sample and std/mean is 0.19, what the sloshing itself gives
-// (tests/benchmarks/RESULTS.md, "the seed's tank at its resolution for 10 s").
+// pressure over 0.5-1 s is 0 in 14-17 % of the steps (a negative solution
+// clamped) and about twice its value in others: std/mean 0.81-0.87 and an
+// RMS second difference of 3.0-3.2 times the mean, in single and double.
+// With the gradient over the Laplacian's 3.5 l0 0.1 % of the samples are 0,
+// std/mean is 0.19, what the sloshing itself gives, and the second
+// difference 0.17-0.22 of the mean (tests/benchmarks/RESULTS.md, "the
+// pressure flip joins the driver"; runTimeVsError resonantTank2D).
 
 #include <gtest/gtest.h>
 
@@ -16,6 +18,7 @@
 
 #include "TestCase.hpp"
 #include "ValidationRun.hpp"
+#include "metrics/CaseMetrics.hpp"
 #include "metrics/SampleStatistics.hpp"
 
 using namespace mps;
@@ -57,14 +60,16 @@ TEST_P(ResonantTank2D, WithTheGradientOverTheLaplaciansRadiusThePressureDoesNotF
                 GetParam());
     ASSERT_EQ(run.status, 0) << run.log.substr(run.log.size() > 3000 ? run.log.size() - 3000 : 0);
     const metrics::Series inside = metrics::readSeries(run.dir, "inside", "p");
-    const std::vector<double> p = metrics::samplesWithin(inside, 0, 0.5, std::numeric_limits<double>::infinity());
+    const std::vector<double> p = metrics::samplesWithin(inside, 0, metrics::pressureFlipFrom,
+                                                         std::numeric_limits<double>::infinity());
     ASSERT_GT(p.size(), 3000u) << "the run must reach 1 s";
     const metrics::SampleStatistics s = metrics::sampleStatistics(p);
     std::printf("resonant tank on %s: the inside probe over (0.5, 1] s: mean %.0f Pa, std/mean %.2f, %.1f %% zero "
-                "samples\n",
-                run.backend.c_str(), s.mean, s.noise, 100 * s.zeroFraction);
+                "samples, RMS second difference / mean %.3f\n",
+                run.backend.c_str(), s.mean, s.noise, 100 * s.zeroFraction, s.swing);
     EXPECT_LT(s.zeroFraction, 0.02);
     EXPECT_LT(s.noise, 0.4);
+    EXPECT_LT(s.swing, 0.5);
     EXPECT_GT(s.mean, 600);  // rho g times ~0.09 m of water above it, give or take the wave
 }
 

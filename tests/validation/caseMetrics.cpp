@@ -13,7 +13,7 @@
 
 int main(int argc, char** argv) {
     if (argc != 3 && argc != 4) {
-        std::cerr << "Usage: caseMetrics hydrostatic|damBreak2D|spheric2|longRun|freeSloshing CASE_DIR\n"
+        std::cerr << "Usage: caseMetrics hydrostatic|damBreak2D|spheric2|longRun|freeSloshing|pressureFlip CASE_DIR\n"
                      "       caseMetrics pressureHistory CASE_DIR REFERENCE_DIR\n";
         return 1;
     }

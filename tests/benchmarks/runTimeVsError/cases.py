@@ -1,5 +1,5 @@
 """The cases of the run-time-against-error driver: for each, the tutorial it
-starts from, how its run is set up, the metrics (caseMetrics KIND, the same
+starts from (or a "folder" of the repository), how its run is set up, the metrics (caseMetrics KIND, the same
 functions the validation tests assert on), which of them are errors to plot
 and the targets they must meet, and the grids of settings it is run over.
 
@@ -234,6 +234,33 @@ CASES = {
         # Single against double over 20 steps differ by ~2e-5 of the peak: a broken comparison (NaN, or the
         # runs' probes mixed up) fails these.
         "smokeBounds": {"pressureHistoryRMS": 0.001, "pressurePeakError": 0.001},
+    },
+    # Issue 11's pressure flip: the seed's tank in 2D at l0 = 0.01 m and the seed's dt (the stability map's case), to
+    # 1 s, with the validation test ResonantTank2D's probe inside the water, sampled every step (caseMetrics
+    # pressureFlip, after 0.5 s). With the gradient over 2.1 l0 against the Laplacian's 3.5 it is 0 in a sixth of
+    # the steps and about twice its value in others (RESULTS.md, "the seed's tank at its resolution for 10 s").
+    "resonantTank2D": {
+        "folder": "tests/benchmarks/stability/resonantTank2D",
+        "metrics": "pressureFlip",
+        "endTime": 1.0,
+        "controlDict": ["writeInterval 1;", "functions { inside { type probes; fields (p); "
+                        "probeLocations ((0.3 0.05 0)); motion tankMotion; } }"],
+        "errors": ["zeroSamples", "pressureSwing", "pressureNoise"],
+        # The validation test's bounds: fewer than 2 % zero samples, std/mean below 0.4.
+        "targets": {"zeroSamples": 0.02, "pressureNoise": 0.4},
+        "grids": {
+            "radii": [
+                ("the seed's radii", {}),
+                ("gradient, Laplacian 3.5", {"gradientRadius": 3.5}),
+                ("all 3.5", {"numberDensityRadius": 3.5, "gradientRadius": 3.5}),
+                ("all 2.1", {"laplacian": 2.1}),
+                ("gradient, Laplacian 3.1", {"gradientRadius": 3.1, "laplacian": 3.1}),
+                ("single", {"precision": "single"}),
+                ("gradient, Laplacian 3.5, single", {"gradientRadius": 3.5, "precision": "single"}),
+                ("surface numberDensity", {"surface": "other"}),
+                ("the HS source", {"source": "higherOrder"}),
+            ],
+        },
     },
     # SPHERIC Test 2 (Kleefsman et al. 2005): P1 on the box, H2 and H4, to 0.65 s (0.2 s past the impact).
     "damBreak3D": {

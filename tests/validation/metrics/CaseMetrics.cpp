@@ -1,6 +1,8 @@
 #include "CaseMetrics.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "DamBreak2DMetrics.hpp"
@@ -8,6 +10,7 @@
 #include "HydrostaticMetrics.hpp"
 #include "LongRunMetrics.hpp"
 #include "PressureHistoryMetrics.hpp"
+#include "SampleStatistics.hpp"
 #include "SphericTest2Metrics.hpp"
 
 namespace mps::metrics {
@@ -68,8 +71,30 @@ NamedValues caseMetrics(const std::string& kind, const CaseOutput& run, const Ca
         const PressureHistoryDifference d = comparePressureHistories(run, *reference);
         return {{"pressureHistoryRMS", d.rms}, {"pressurePeakError", d.peakError}};
     }
-    throw std::invalid_argument("unknown metrics '" + kind +
-                                "'; valid: hydrostatic damBreak2D spheric2 longRun freeSloshing pressureHistory");
+    if (kind == "pressureFlip") {
+        // The worst of the first probes' locations, each over its samples after the build-up.
+        const std::string name = firstFunctionObject(run.c, "probes").name;
+        const Series p = readSeries(run.dir, name, "p");
+        SampleStatistics worst;
+        worst.mean = INFINITY;
+        for (std::size_t column = 0; column < p.columns.size(); ++column) {
+            const SampleStatistics s =
+                sampleStatistics(samplesWithin(p, column, pressureFlipFrom, std::numeric_limits<double>::infinity()));
+            if (s.samples < 3) throw std::runtime_error(name + ": fewer than 3 samples after " +
+                                                        std::to_string(pressureFlipFrom) + " s");
+            worst.zeroFraction = std::max(worst.zeroFraction, s.zeroFraction);
+            worst.swing = std::max(worst.swing, s.swing);
+            worst.noise = std::max(worst.noise, s.noise);
+            worst.mean = std::min(worst.mean, s.mean);
+        }
+        return {{"zeroSamples", worst.zeroFraction},
+                {"pressureSwing", worst.swing},
+                {"pressureNoise", worst.noise},
+                {"lowestMean", worst.mean}};
+    }
+    throw std::invalid_argument(
+        "unknown metrics '" + kind +
+        "'; valid: hydrostatic damBreak2D spheric2 longRun freeSloshing pressureHistory pressureFlip");
 }
 
 }  // namespace mps::metrics

@@ -14,6 +14,10 @@
 //   pressureHistory  against a reference run of the same case (single against double, say):
 //                pressureHistoryRMS (of the difference over the reference's peak), pressurePeakError
 //                (the largest pressure, relative), the worst of the first probes' locations
+//   pressureFlip issue 11's flip, on probes sampled every step (no window), after pressureFlipFrom:
+//                zeroSamples (largest fraction exactly 0), pressureSwing (largest RMS second difference
+//                over the mean), pressureNoise (largest std/mean), lowestMean (Pa), over the first
+//                probes' locations
 
 #include <string>
 #include <utility>
@@ -25,11 +29,15 @@ namespace mps::metrics {
 
 using NamedValues = std::vector<std::pair<std::string, double>>;
 
-// `kind` is one of the six above; another is an error listing them. pressureHistory needs the
+// `kind` is one of the seven above; another is an error listing them. pressureHistory needs the
 // reference run, the others none.
 NamedValues caseMetrics(const std::string& kind, const CaseOutput& run, const CaseOutput* reference = nullptr);
 
 // The settling time of the still-water statistics, s.
 constexpr double hydrostaticSettling = 0.1;
+
+// The resonant tank's build-up, before which pressureFlip takes no sample, s: the flip starts with the
+// sloshing, after ~0.25 s at l0 = 0.01 m (tests/benchmarks/RESULTS.md).
+constexpr double pressureFlipFrom = 0.5;
 
 }  // namespace mps::metrics

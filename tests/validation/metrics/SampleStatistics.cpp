@@ -24,6 +24,10 @@ SampleStatistics sampleStatistics(const std::vector<double>& values) {
         s.noise = std::sqrt(std::max(0.0, squares / s.samples - s.mean * s.mean)) / s.mean;
         s.zeroFraction = static_cast<double>(zeros) / s.samples;
     }
+    double second = 0;
+    for (std::size_t i = 1; i + 1 < values.size(); ++i)
+        second += std::pow(values[i + 1] - 2 * values[i] + values[i - 1], 2);
+    if (values.size() >= 3) s.swing = std::sqrt(second / (values.size() - 2)) / s.mean;
     return s;
 }
 
