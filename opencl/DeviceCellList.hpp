@@ -59,7 +59,7 @@ class DeviceCellList {
         program.fill(fill_, cl_int(0), cellCount_);
     }
 
-    // Sorts by the cell of (x, y, z), by id inside a cell.
+    // Sorts by the cell of (x, y, z), by id inside a cell (with COLUMN_ORDER by the column's axis, then id).
     void sort(const cl::Buffer& x, const cl::Buffer& y, const cl::Buffer& z, const cl::Buffer& id) {
         const cl_int n = static_cast<cl_int>(count_);
         program_.run("cellKeys", count_, n, x, y, z, grid.x, grid.y, grid.z, grid.cellSize, grid.nx, grid.ny,

@@ -2,7 +2,7 @@
  * (gridX, gridY, gridZ), the low corner of the simulation domain, nx * ny *
  * nz of them (nz = 1 in 2D), with the particles of cell c at
  * [cellStart[c], cellStart[c + 1]) of the sorted arrays, by id within a
- * cell. The cells are the largest radius over CELL_REACH wide (below). The
+ * cell (on GPUs by the column's axis: COLUMN_ORDER below). The cells are the largest radius over CELL_REACH wide (below). The
  * cpu reference's CellList bins otherwise (cells of the largest radius from
  * the particles' lowest corner), so sums over neighbours are added in
  * another order there: the two backends agree to rounding, not to the bit.
@@ -51,7 +51,7 @@ MPS_INLINE void cellsAround(const REAL c, const REAL radius, const REAL origin, 
     *to = min(cellCoordinate(c + wider, origin, cellSize, n), cell + CELL_REACH);
 }
 
-/* COLUMN_ORDER (GPUs, a benchmark switch: CLMPS_COLUMN_ORDER=1, ProgramOptions.cpp): each cell's particles lie
+/* COLUMN_ORDER (GPUs, the default; CLMPS_COLUMN_ORDER=0 leaves it out, ProgramOptions.cpp): each cell's particles lie
  * in the order of the column's axis (z in 3D, y in 2D; rankWithinCells, cells.cl), so that a column's run of
  * cells is in that order end to end and a walk takes only the part of it within the largest radius (the
  * cells' width, a thousandth wider, as cellsAround takes it) of its particle: two searches of the run for

@@ -51,10 +51,11 @@ run() {  # CASE SPACING END [PRECISION [DT]]
                 s/^purgeWrite .*/purgeWrite      ${PURGE_WRITE:-1};/" "$dir/system/controlDict"
         [ -n "$dt" ] && sed -i "s/^deltaT .*/deltaT          $dt;/" "$dir/system/controlDict"
         [ -n "${SCHEMES:-}" ] && printf '%s\n' "$SCHEMES" >> "$dir/system/mpsSchemes"
-        if [ -n "${FUNCTIONS:-}" ]; then  # after the opening brace of `functions`
-            awk -v add="$FUNCTIONS" '{ print } /^functions/ { f = 1 } f && /^\{/ { print add; f = 0 }' \
-                "$dir/system/controlDict" > "$dir/system/controlDict.new" &&
-                mv "$dir/system/controlDict.new" "$dir/system/controlDict"
+        if [ -n "${FUNCTIONS:-}" ]; then  # last in `functions`, so the tutorial's own stay first
+            FUNCTIONS="$FUNCTIONS" awk '/^functions/ { f = 1 } f && /^\}/ { print ENVIRON["FUNCTIONS"]; f = 0; done = 1 }
+                { print } END { exit !done }' "$dir/system/controlDict" > "$dir/system/controlDict.new" ||
+                { echo "FUNCTIONS: no 'functions' block closed by a '}' line in $dir/system/controlDict" >&2; return 1; }
+            mv "$dir/system/controlDict.new" "$dir/system/controlDict"
         fi
     fi
     local call=1

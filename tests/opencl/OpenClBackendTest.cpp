@@ -433,6 +433,26 @@ TEST(OpenClBackend, ParticlesThatMovedSinceTheSortStillCollide) {
     EXPECT_LT(d.position, 1e-9);
     EXPECT_LT(d.velocity, 1e-6);
     EXPECT_LT(d.pressure, 1e-5);
+    {
+        // The same pair one above the other in a GPU's layout, where each cell's particles are in the order of
+        // the column's axis (y) and the walk searches the columns' runs by positions they have moved from.
+        CaseSetup up = s;
+        Particles& q = up.particles;
+        q.x[b] = q.x[a] + l0;
+        q.u[a] = q.u[b] = 0;
+        std::size_t c = 0;
+        for (std::size_t i = 0; i < q.size(); ++i)
+            if (std::fabs(q.x[i] - q.x[a]) < 1e-9 && std::fabs(q.y[i] - q.y[a] - l0) < 1e-9) c = i;
+        ASSERT_NE(c, 0u);
+        q.y[c] = q.y[a] + 0.95 * l0;
+        q.v[a] = 2;
+        q.v[c] = -2;
+        const ScopedEnvironment gpu("CLMPS_LAYOUT", "gpu");
+        const Difference g = runBoth(up, 4, dt, "double");
+        EXPECT_LT(g.position, 1e-9);
+        EXPECT_LT(g.velocity, 1e-6);
+        EXPECT_LT(g.pressure, 1e-5);
+    }
     // A particle at 40 m/s moves 1.6 spacings a step, past the slack: the sort is made, and the particles it
     // runs into see it (without the sort they would look for it in the cell it left).
     s.particles.u[b] = 0;

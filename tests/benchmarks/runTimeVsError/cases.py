@@ -246,8 +246,8 @@ CASES = {
         "controlDict": ["writeInterval 1;", "functions { inside { type probes; fields (p); "
                         "probeLocations ((0.3 0.05 0)); motion tankMotion; } }"],
         "errors": ["zeroSamples", "pressureSwing", "pressureNoise"],
-        # The validation test's bounds: fewer than 2 % zero samples, std/mean below 0.4.
-        "targets": {"zeroSamples": 0.02, "pressureNoise": 0.4},
+        # The validation test's bounds: fewer than 2 % zero samples, std/mean below 0.4, the swing below 0.5.
+        "targets": {"zeroSamples": 0.02, "pressureNoise": 0.4, "pressureSwing": 0.5},
         "grids": {
             "radii": [
                 ("the seed's radii", {}),

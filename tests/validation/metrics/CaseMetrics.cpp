@@ -72,20 +72,27 @@ NamedValues caseMetrics(const std::string& kind, const CaseOutput& run, const Ca
         return {{"pressureHistoryRMS", d.rms}, {"pressurePeakError", d.peakError}};
     }
     if (kind == "pressureFlip") {
-        // The worst of the first probes' locations, each over its samples after the build-up.
-        const std::string name = firstFunctionObject(run.c, "probes").name;
-        const Series p = readSeries(run.dir, name, "p");
+        // The worst of the first probes' locations, each over its samples after the build-up; a location whose
+        // figures are NaN (dry, or a mean of 0) makes them NaN.
+        const FunctionObjectSettings& probes = firstFunctionObject(run.c, "probes");
+        if (probes.window > 0)
+            throw std::invalid_argument(probes.name + " averages over a window: pressureFlip needs every step's sample");
+        const Series p = readSeries(run.dir, probes.name, "p");
+        if (p.columns.empty()) throw std::runtime_error(probes.name + ": no probe locations in its file");
         SampleStatistics worst;
         worst.mean = INFINITY;
+        const auto worse = [](double& kept, double value, bool larger) {  // a NaN, once kept, stays
+            if (std::isnan(value) || (larger ? value > kept : value < kept)) kept = value;
+        };
         for (std::size_t column = 0; column < p.columns.size(); ++column) {
             const SampleStatistics s =
                 sampleStatistics(samplesWithin(p, column, pressureFlipFrom, std::numeric_limits<double>::infinity()));
-            if (s.samples < 3) throw std::runtime_error(name + ": fewer than 3 samples after " +
+            if (s.samples < 3) throw std::runtime_error(probes.name + ": fewer than 3 samples after " +
                                                         std::to_string(pressureFlipFrom) + " s");
-            worst.zeroFraction = std::max(worst.zeroFraction, s.zeroFraction);
-            worst.swing = std::max(worst.swing, s.swing);
-            worst.noise = std::max(worst.noise, s.noise);
-            worst.mean = std::min(worst.mean, s.mean);
+            worse(worst.zeroFraction, s.zeroFraction, true);
+            worse(worst.swing, s.swing, true);
+            worse(worst.noise, s.noise, true);
+            worse(worst.mean, s.mean, false);
         }
         return {{"zeroSamples", worst.zeroFraction},
                 {"pressureSwing", worst.swing},

@@ -15,7 +15,7 @@ struct SampleStatistics {
     double mean = 0, noise = 0;  // 0 where there are no samples
     double lowest = 0, highest = 0;
     double zeroFraction = 0;
-    double swing = 0;  // 0 where there are fewer than three samples
+    double swing = 0;  // 0 where there are fewer than three samples; like noise, NaN or infinite where the mean is 0
 };
 
 SampleStatistics sampleStatistics(const std::vector<double>& values);
