@@ -221,15 +221,15 @@ void OpenClBackend<Real, Acc>::collide(double dt) {
     const double cellSize = cells_->grid.cellSize;
     const int reach = std::clamp(static_cast<int>(std::ceil(m.collisionDistance / cellSize * (1 - 1e-5))), 1,
                                  cellReachFor(rowLanes_));
-    bool sorted = !(m.collisionDistance + moved_ <= reach * cellSize);
-    // The walk's cells hold every particle within the distance now: the cells' positions are at most moved_ away.
-    // moved_ is a bound by estimate (the viscous term's share in it is a factor of 2), so the walk takes twice it,
-    // at most the reach that the sort's test allowed.
+    // Without the sort the walk's cells hold every particle within the distance: the cells' positions are at most
+    // moved_ away. moved_ is a bound by estimate (the viscous term's share in it is a factor of 2), so the walk
+    // takes twice it, at most the reach that the sort's test allowed.
     const double unsortedRadius = std::min(reach * cellSize, m.collisionDistance + 2 * moved_);
     // With the cells' particles in the column's order (GPUs, grid.cl's COLUMN_ORDER) the walk searches each
     // column's run for the part within the cells' width of its particle, by positions that may have left the
     // order by up to moved_ each: the search keeps every particle within that width less twice that.
-    if (!sorted && program_.columnOrder) sorted = !(unsortedRadius + 2 * moved_ <= cellSize);
+    const bool sorted = !(m.collisionDistance + moved_ <= reach * cellSize) ||
+                        (program_.columnOrder && !(unsortedRadius + 2 * moved_ <= cellSize));
     if (sorted) s.sortByCell(*cells_);
     const double walkRadius = sorted ? m.collisionDistance : unsortedRadius;
     program_.run("collide", count_, n(), s.real[X], s.real[Y], s.real[Z], s.real[U], s.real[V], s.real[W],

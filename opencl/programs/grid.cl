@@ -2,7 +2,8 @@
  * (gridX, gridY, gridZ), the low corner of the simulation domain, nx * ny *
  * nz of them (nz = 1 in 2D), with the particles of cell c at
  * [cellStart[c], cellStart[c + 1]) of the sorted arrays, by id within a
- * cell (on GPUs by the column's axis: COLUMN_ORDER below). The cells are the largest radius over CELL_REACH wide (below). The
+ * cell (on GPUs by the column's axis: COLUMN_ORDER below). The cells are
+ * the largest radius over CELL_REACH wide (below). The
  * cpu reference's CellList bins otherwise (cells of the largest radius from
  * the particles' lowest corner), so sums over neighbours are added in
  * another order there: the two backends agree to rounding, not to the bit.

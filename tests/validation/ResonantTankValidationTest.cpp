@@ -14,12 +14,10 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
-#include <limits>
 
 #include "TestCase.hpp"
 #include "ValidationRun.hpp"
 #include "metrics/CaseMetrics.hpp"
-#include "metrics/SampleStatistics.hpp"
 
 using namespace mps;
 using namespace mps::test;
@@ -59,11 +57,8 @@ TEST_P(ResonantTank2D, WithTheGradientOverTheLaplaciansRadiusThePressureDoesNotF
                           resonantTank("{ numberDensity 2.1; gradient 3.5; laplacian 3.5; }")),
                 GetParam());
     ASSERT_EQ(run.status, 0) << run.log.substr(run.log.size() > 3000 ? run.log.size() - 3000 : 0);
-    const metrics::Series inside = metrics::readSeries(run.dir, "inside", "p");
-    const std::vector<double> p = metrics::samplesWithin(inside, 0, metrics::pressureFlipFrom,
-                                                         std::numeric_limits<double>::infinity());
-    ASSERT_GT(p.size(), 3000u) << "the run must reach 1 s";
-    const metrics::SampleStatistics s = metrics::sampleStatistics(p);
+    const metrics::SampleStatistics s = metrics::pressureFlipStatistics(run);  // of `inside`, the case's probes
+    ASSERT_GT(s.samples, 3000) << "the run must reach 1 s";
     std::printf("resonant tank on %s: the inside probe over (0.5, 1] s: mean %.0f Pa, std/mean %.2f, %.1f %% zero "
                 "samples, RMS second difference / mean %.3f\n",
                 run.backend.c_str(), s.mean, s.noise, 100 * s.zeroFraction, s.swing);

@@ -5,11 +5,14 @@
 # case's grid on the GPU, starting from the CSVs of the repository so that
 # runs already made are not made again. The CSVs and plots go to RESULTS;
 # `runTimeVsError CASE --merge RESULTS/CASE.csv` adds them to the repository's.
-#   [RESULTS=/tmp/rtve-results] [GRID=name] [WORK=/tmp/runTimeVsError] [BUILD=/tmp/build-runTimeVsError] [TIMEOUT=300] [ONLY_MISSING=1] tests/benchmarks/runTimeVsError/onDevice.sh [CASE...]
-# (GRID: a grid of cases.py other than each case's first, e.g. GRID=solver for sloshing3D. WORK: the runs' folders, kept where a later call of the same warm machine goes on, such as an ignored folder of
-# the checkout; a finished reference run is taken from there. TIMEOUT: seconds a run may take; sloshing3D's runs need 600. ONLY_MISSING=1: only the points that the CSV
-# has from no build on this device, where a call's time is short: a new build otherwise runs the grid from its
-# first point again.)
+#   [RESULTS=/tmp/rtve-results] [GRID=name] [WORK=/tmp/runTimeVsError] [BUILD=/tmp/build-runTimeVsError]
+#       [TIMEOUT=300] [ONLY_MISSING=1] tests/benchmarks/runTimeVsError/onDevice.sh [CASE...]
+# GRID: a grid of cases.py other than each case's first, e.g. GRID=solver for sloshing3D.
+# WORK: the runs' folders, kept where a later call of the same warm machine goes on, such as an ignored folder of
+# the checkout; a finished reference run is taken from there.
+# TIMEOUT: seconds a run may take; sloshing3D's runs need 600.
+# ONLY_MISSING=1: only the points that the CSV has from no build on this device, where a call's time is short: a
+# new build otherwise runs the grid from its first point again.
 set -uo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 top="$(cd "$here/../../.." && pwd)"

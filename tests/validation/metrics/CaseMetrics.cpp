@@ -10,10 +10,36 @@
 #include "HydrostaticMetrics.hpp"
 #include "LongRunMetrics.hpp"
 #include "PressureHistoryMetrics.hpp"
-#include "SampleStatistics.hpp"
 #include "SphericTest2Metrics.hpp"
 
 namespace mps::metrics {
+
+SampleStatistics pressureFlipStatistics(const CaseOutput& run) {
+    const FunctionObjectSettings& probes = firstFunctionObject(run.c, "probes");
+    if (probes.window > 0)
+        throw std::invalid_argument(probes.name + " averages over a window: pressureFlip needs every step's sample");
+    const Series p = readSeries(run.dir, probes.name, "p");
+    if (p.columns.empty()) throw std::runtime_error(probes.name + ": no probe locations in its file");
+    SampleStatistics worst;
+    worst.samples = std::numeric_limits<int>::max();
+    worst.mean = INFINITY;
+    const auto worse = [](double& kept, double value, bool larger) {  // a NaN, once kept, stays
+        if (std::isnan(value) || (larger ? value > kept : value < kept)) kept = value;
+    };
+    for (std::size_t column = 0; column < p.columns.size(); ++column) {
+        const SampleStatistics s =
+            sampleStatistics(samplesWithin(p, column, pressureFlipFrom, std::numeric_limits<double>::infinity()));
+        if (s.samples < 3)
+            throw std::runtime_error(probes.name + ": fewer than 3 samples after " + std::to_string(pressureFlipFrom) +
+                                     " s");
+        worst.samples = std::min(worst.samples, s.samples);
+        worse(worst.zeroFraction, s.zeroFraction, true);
+        worse(worst.swing, s.swing, true);
+        worse(worst.noise, s.noise, true);
+        worse(worst.mean, s.mean, false);
+    }
+    return worst;
+}
 
 NamedValues caseMetrics(const std::string& kind, const CaseOutput& run, const CaseOutput* reference) {
     if (reference != nullptr && kind != "pressureHistory")
@@ -72,28 +98,7 @@ NamedValues caseMetrics(const std::string& kind, const CaseOutput& run, const Ca
         return {{"pressureHistoryRMS", d.rms}, {"pressurePeakError", d.peakError}};
     }
     if (kind == "pressureFlip") {
-        // The worst of the first probes' locations, each over its samples after the build-up; a location whose
-        // figures are NaN (dry, or a mean of 0) makes them NaN.
-        const FunctionObjectSettings& probes = firstFunctionObject(run.c, "probes");
-        if (probes.window > 0)
-            throw std::invalid_argument(probes.name + " averages over a window: pressureFlip needs every step's sample");
-        const Series p = readSeries(run.dir, probes.name, "p");
-        if (p.columns.empty()) throw std::runtime_error(probes.name + ": no probe locations in its file");
-        SampleStatistics worst;
-        worst.mean = INFINITY;
-        const auto worse = [](double& kept, double value, bool larger) {  // a NaN, once kept, stays
-            if (std::isnan(value) || (larger ? value > kept : value < kept)) kept = value;
-        };
-        for (std::size_t column = 0; column < p.columns.size(); ++column) {
-            const SampleStatistics s =
-                sampleStatistics(samplesWithin(p, column, pressureFlipFrom, std::numeric_limits<double>::infinity()));
-            if (s.samples < 3) throw std::runtime_error(probes.name + ": fewer than 3 samples after " +
-                                                        std::to_string(pressureFlipFrom) + " s");
-            worse(worst.zeroFraction, s.zeroFraction, true);
-            worse(worst.swing, s.swing, true);
-            worse(worst.noise, s.noise, true);
-            worse(worst.mean, s.mean, false);
-        }
+        const SampleStatistics worst = pressureFlipStatistics(run);
         return {{"zeroSamples", worst.zeroFraction},
                 {"pressureSwing", worst.swing},
                 {"pressureNoise", worst.noise},

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "CaseOutput.hpp"
+#include "SampleStatistics.hpp"
 
 namespace mps::metrics {
 
@@ -39,5 +40,10 @@ constexpr double hydrostaticSettling = 0.1;
 // The resonant tank's build-up, before which pressureFlip takes no sample, s: the flip starts with the
 // sloshing, after ~0.25 s at l0 = 0.01 m (tests/benchmarks/RESULTS.md).
 constexpr double pressureFlipFrom = 0.5;
+
+// pressureFlip's statistics: those of each location of the run's first probes (sampled every step; a window is an
+// error) over (pressureFlipFrom, end], the worst of them (the fewest samples, the largest zero fraction, swing and
+// noise, the lowest mean; NaN where a location's is NaN: dry, or a mean of 0).
+SampleStatistics pressureFlipStatistics(const CaseOutput& run);
 
 }  // namespace mps::metrics
