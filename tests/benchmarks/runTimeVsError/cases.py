@@ -101,7 +101,9 @@ def regularisation(label, tutorial):
 SLOSHING_HISTORY = {
     "tutorial": "sloshing3D",
     "metrics": "pressureHistory",
-    "reference": {"precision": "double"},
+    # Every point against the tutorial's own solve in double (CG + multigrid to 1e-6), so that a looser tolerance
+    # or another preconditioner shows what it changes, not only what single precision changes beside it.
+    "reference": {"precision": "double", "solver": "CG", "preconditioner": "multigrid", "tolerance": 1e-6},
     "endTime": 1.8,
     "controlDict": ["writeInterval 0.9;", "purgeWrite 1;"],
     "errors": ["pressureHistoryRMS", "pressurePeakError"],
@@ -113,6 +115,7 @@ SLOSHING_HISTORY_GRID = [
     ("single", {}),
     ("double", {"precision": "double"}),
     ("single, tolerance 1e-4", {"tolerance": 1e-4}),
+    ("single, tolerance 1e-3", {"tolerance": 1e-3}),
     ("single, Jacobi", {"preconditioner": "Jacobi"}),
 ]
 
