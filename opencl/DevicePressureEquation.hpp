@@ -41,10 +41,11 @@ class DevicePressureEquation {
     void source(const StepConstants& k, const DeviceParticles<Real>& s, const GridArgs<Real>& grid,
                 double dt) {
         const MpsModel& m = k.model;
+        const double gamma = mps_mixed_gamma(m.gamma, m.referenceDeltaT, dt);
         program_.run("pressureSource", count_, n(), s.real[X], s.real[Y], s.real[Z], s.real[U], s.real[V],
                      s.real[W], s.integer[TYPE], s.integer[SURFACE], grid, s.real[N_STAR],
                      real(m.n0NumberDensity), real(mps_density_source_factor(m.rho, dt)),
-                     real(mps_divergence_source_factor(m.gamma, m.rho, dt)), real(m.gamma),
+                     real(mps_divergence_source_factor(gamma, m.rho, dt)), real(gamma),
                      real(m.reGradient), real(mps_gradient_scale(k.dimensions, m.n0Gradient)),
                      real(mps_rate_source_factor(m.rho, dt)), real(m.rateNorm), real(m.reNumberDensity),
                      real(m.reLaplacian), source_, rowCount_);

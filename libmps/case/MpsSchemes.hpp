@@ -17,6 +17,7 @@ struct SchemeSettings {
     double radiusLaplacian = 3.1;
     std::string pressureSource = "mixed";  // PressureSourceChoices.hpp
     double gamma = 0.01;
+    double referenceDeltaT = 0;  // s: the step at which gamma is given (mps_mixed_gamma); 0: gamma fixed
     std::string surfaceDetection = "asymmetry";  // SurfaceDetectionChoices.hpp
     double beta = 0.97;
     double alpha = 0.9;

@@ -8,6 +8,8 @@
  *    (1 - gamma) rho/dt <div u*> - gamma rho/dt^2 (n* - n0)/n0, the
  *    divergence by the gradient model (Eq. 5) over every neighbour within the
  *    gradient radius: <div u>_i = D/n0 sum_j (u_j - u_i).(r_j - r_i) / r_ij^2 W;
+ *    with `referenceDeltaT` dt_ref, gamma is the weight at dt_ref and at a
+ *    smaller step gamma (dt/dt_ref)^2 (mps_mixed_gamma);
  *  - higherOrder (Khayyer & Gotoh 2009, HS): -rho/dt (1/n0) (Dn/Dt)*, the time
  *    derivative of the number density taken analytically,
  *    Dn/Dt = sum_j W'(r_ij) (r_j - r_i).(u_j - u_i) / r_ij over every
@@ -44,6 +46,19 @@ MPS_INLINE mps_real mps_density_source_factor(mps_real rho, mps_real dt) { retur
 /* (1 - gamma) rho / dt */
 MPS_INLINE mps_real mps_divergence_source_factor(mps_real gamma, mps_real rho, mps_real dt) {
     return (1 - gamma) * rho / dt;
+}
+
+/* The mixed source's gamma at the step dt. The density term's coefficient
+ * gamma rho/dt^2 grows as the step shrinks, and with it the pressure that the
+ * number density's particle-scale noise drives: at a fixed gamma, halving dt
+ * quadruples it, until p flips between 0 and twice its value from step to
+ * step (RESULTS.md, "the flip is the density term's"). With referenceDeltaT
+ * dt_ref > 0 the coefficient is held at most at its value at dt_ref: gamma
+ * (dt/dt_ref)^2 below dt_ref, gamma above it. 0 keeps gamma fixed. */
+MPS_INLINE mps_real mps_mixed_gamma(mps_real gamma, mps_real referenceDeltaT, mps_real dt) {
+    if (referenceDeltaT <= 0 || dt >= referenceDeltaT) return gamma;
+    const mps_real ratio = dt / referenceDeltaT;
+    return gamma * ratio * ratio;
 }
 
 /* -rho / dt, the factor of the rate e' = Dn/Dt / rateNorm */

@@ -35,6 +35,7 @@ MpsModel makeMpsModel(const Case& c) {
             : mps_laplacian_coefficient(D, 1, atL.higherOrderR2);
     m.source = pressureSourceChoices().of(s.pressureSource).value;
     m.gamma = s.gamma;
+    m.referenceDeltaT = s.referenceDeltaT;
     m.surface = surfaceDetectionChoices().of(s.surfaceDetection).value;
     m.beta = s.beta;
     m.alpha = s.alpha;

@@ -34,6 +34,7 @@ struct MpsModel {
     double F0 = 0;  // |F| of a particle on a flat surface of the lattice, at reNumberDensity
     PressureSourceType source = PressureSourceType::Mixed;
     double gamma = 0.01;
+    double referenceDeltaT = 0;  // s; the mixed source's gamma at dt is mps_mixed_gamma(gamma, referenceDeltaT, dt)
     SurfaceDetectionType surface = SurfaceDetectionType::Asymmetry;
     double beta = 0.97, alpha = 0.9;
     SurfacePressureType surfacePressure = SurfacePressureType::Zero;

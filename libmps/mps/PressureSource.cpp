@@ -49,7 +49,8 @@ void pressureSource(const StepConstants& k, const NeighbourList& neighbours, con
     const MpsModel& m = k.model;
     const int scheme = static_cast<int>(m.source);
     const double densityFactor = mps_density_source_factor(m.rho, dt);
-    const double divergenceFactor = mps_divergence_source_factor(m.gamma, m.rho, dt);
+    const double gamma = mps_mixed_gamma(m.gamma, m.referenceDeltaT, dt);
+    const double divergenceFactor = mps_divergence_source_factor(gamma, m.rho, dt);
     const double rateFactor = mps_rate_source_factor(m.rho, dt);
     source.resize(s.size());
     for (std::size_t i = 0; i < s.size(); ++i) {
@@ -58,7 +59,7 @@ void pressureSource(const StepConstants& k, const NeighbourList& neighbours, con
         const double rate =
             mps_source_needs_rate(scheme, s.type[i]) ? densityRate(m, neighbours, s, i) : 0;
         source[i] = mps_pressure_source(scheme, s.type[i], numberDensity[i], m.n0NumberDensity, densityFactor,
-                                        divergenceFactor, m.gamma, divergence, rateFactor, m.rateNorm, rate);
+                                        divergenceFactor, gamma, divergence, rateFactor, m.rateNorm, rate);
     }
 }
 

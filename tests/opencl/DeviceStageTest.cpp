@@ -315,11 +315,15 @@ TEST(DeviceStage, NumberDensityAndSurfaceMatchTheReference) {
 }
 
 TEST(DeviceStage, PressureSourceMatchesTheReference) {
-    for (const std::string& source : pressureSourceChoices().keywords())
+    // Each source, and the mixed one with a reference step far above the step, where its gamma is ~0.
+    std::vector<std::string> sources;
+    for (const std::string& source : pressureSourceChoices().keywords()) sources.push_back(source + "; gamma 0.05");
+    sources.push_back("mixed; gamma 0.05; referenceDeltaT 1");
+    for (const std::string& source : sources)
         for (const Precision& precision : precisions) {
             SCOPED_TRACE("source " + source + ", " + precision.name);
             const auto [want, got] = assembledOnBoth(
-                shakenTank(2, "pressureSource { type " + source + "; gamma 0.05; }\n"), precision.name);
+                shakenTank(2, "pressureSource { type " + source + "; }\n"), precision.name);
             // The source is the right-hand side of the rows in the equation (b = -source).
             ASSERT_EQ(got.inEquation, want.inEquation);
             double largest = 0;

@@ -90,6 +90,10 @@ TEST(ChoiceTables, TheFamilyParametersAreReadWithTheirBounds) {
     const SchemeSettings s = schemesFrom("surfaceDetection { type numberDensity; beta 0.95; alpha 0.5; }\n");
     EXPECT_EQ(s.beta, 0.95);
     EXPECT_EQ(s.alpha, 0.5);  // accepted with any type, so a case can switch the type alone
+    EXPECT_EQ(schemesFrom("pressureSource { type mixed; gamma 0.01; referenceDeltaT 1.5e-4; }\n").referenceDeltaT,
+              1.5e-4);
+    EXPECT_EQ(schemesFrom("pressureSource { type mixed; gamma 0.01; }\n").referenceDeltaT, 0);  // gamma fixed
+    EXPECT_THROW(schemesFrom("pressureSource { type mixed; referenceDeltaT -1e-4; }\n"), InputError);
     try {
         schemesFrom("pressureSource { type mixed; gamma 2; }\n");
         FAIL();

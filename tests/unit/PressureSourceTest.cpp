@@ -121,3 +121,49 @@ TEST(PressureSource, ErrorCompensationActsOnlyWhileTheDensityMovesAwayFromN0) {
                                          7),
                      -2 * 0.1);
 }
+
+TEST(PressureSource, TheReferenceStepHoldsTheMixedSourcesDensityCoefficient) {
+    // Without a reference step gamma is the case's at every dt.
+    EXPECT_EQ(mps_mixed_gamma(0.01, 0, 1e-5), 0.01);
+    // At and above the reference step, the case's gamma; below it, gamma rho/dt^2 is that of the reference step.
+    EXPECT_EQ(mps_mixed_gamma(0.01, 1.5e-4, 1.5e-4), 0.01);
+    EXPECT_EQ(mps_mixed_gamma(0.01, 1.5e-4, 3e-4), 0.01);
+    for (double dt : {1e-4, 7.5e-5, 1e-6}) {
+        const double gamma = mps_mixed_gamma(0.01, 1.5e-4, dt);
+        EXPECT_NEAR(gamma / (dt * dt), 0.01 / (1.5e-4 * 1.5e-4), 1e-9 * 0.01 / (1.5e-4 * 1.5e-4)) << dt;
+    }
+}
+
+TEST(PressureSource, TheMixedSourceTakesTheGammaOfItsStep) {
+    // The reference's source with referenceDeltaT at half that step is the fixed-gamma source with gamma / 4.
+    SchemeSettings s, quarter;
+    s.referenceDeltaT = 2e-4;
+    quarter.gamma = s.gamma / 4;
+    const double l0 = 0.01, dt = 1e-4;
+    const StepConstants k = latticeConstants(2, l0, s), kq = latticeConstants(2, l0, quarter);
+    Particles p = latticeBlock(2, 9, 9, 1, l0);
+    std::mt19937 random(5);
+    std::uniform_real_distribution<double> shake(-0.2 * l0, 0.2 * l0), speed(-0.2, 0.2);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        p.x[i] += shake(random);
+        p.y[i] += shake(random);
+        p.u[i] = speed(random);
+        p.v[i] = speed(random);
+    }
+    std::vector<double> held, fixed;
+    pressureSource(k, neighboursOf(p, k), p, numberDensities(k, p), dt, held);
+    pressureSource(kq, neighboursOf(p, kq), p, numberDensities(kq, p), dt, fixed);
+    double largest = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        EXPECT_NEAR(held[i], fixed[i], 1e-9 * std::fabs(fixed[i]) + 1e-9) << i;
+        largest = std::max(largest, std::fabs(held[i] - fixed[i]));
+    }
+    // And it differs from the case's gamma at that step: the test can tell the two apart.
+    std::vector<double> plain;
+    SchemeSettings unheld;
+    const StepConstants ku = latticeConstants(2, l0, unheld);
+    pressureSource(ku, neighboursOf(p, ku), p, numberDensities(ku, p), dt, plain);
+    double apart = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) apart = std::max(apart, std::fabs(plain[i] - held[i]));
+    EXPECT_GT(apart, 1e3 * (largest + 1e-9));
+}

@@ -10,6 +10,13 @@
 // std/mean is 0.19, what the sloshing itself gives, and the second
 // difference 0.17-0.22 of the mean (tests/benchmarks/RESULTS.md, "the
 // pressure flip joins the driver"; runTimeVsError resonantTank2D).
+//
+// The flip comes back at smaller steps with any radii: with the gradient over
+// 3.5 l0 at half the seed's dt the swing is 2.9 times the mean. It is the
+// mixed source's density term, whose coefficient gamma rho/dt^2 grows as the
+// step shrinks: with `referenceDeltaT 1.5e-4`, gamma (dt/1.5e-4)^2 below that
+// step, the swing is back to 0.1-0.2 (RESULTS.md, "the flip is the density
+// term's").
 
 #include <gtest/gtest.h>
 
@@ -24,14 +31,15 @@ using namespace mps::test;
 
 namespace {
 
-std::map<std::string, std::string> resonantTank(const std::string& radii) {
+std::map<std::string, std::string> resonantTank(const std::string& radii, const std::string& deltaT = "1.5e-4",
+                                                const std::string& sourceExtra = "") {
     return {
         {"system/controlDict",
-         "endTime 1.0;\ndeltaT 1.5e-4;\nwriteControl runTime;\nwriteInterval 1;\nbackend { type cpu; }\n"
+         "endTime 1.0;\ndeltaT " + deltaT + ";\nwriteControl runTime;\nwriteInterval 1;\nbackend { type cpu; }\n"
          "functions { inside { type probes; fields (p); probeLocations ((0.3 0.05 0)); motion tank; } }\n"},
         {"system/mpsSchemes",
          "kernel improved;\nradii " + radii +
-             "\npressureSource { type mixed; gamma 0.01; }\nsurfaceDetection { type asymmetry; beta 0.97; "
+             "\npressureSource { type mixed; gamma 0.01; " + sourceExtra + "}\nsurfaceDetection { type asymmetry; beta 0.97; "
              "alpha 0.9; }\npressureGradient { type minimum; }\ncollision { enabled yes; distance 0.5; "
              "coefficient 0.2; }\n"},
         {"system/mpsSolution", "solvers { p { solver CG; preconditioner Jacobi; tolerance 1e-6; } }\n"},
@@ -51,14 +59,13 @@ std::map<std::string, std::string> resonantTank(const std::string& radii) {
 
 class ResonantTank2D : public testing::TestWithParam<std::string> {};
 
-TEST_P(ResonantTank2D, WithTheGradientOverTheLaplaciansRadiusThePressureDoesNotFlip) {
-    const TutorialRun run =
-        runCase(writeCase("resonant-tank-" + GetParam(),
-                          resonantTank("{ numberDensity 2.1; gradient 3.5; laplacian 3.5; }")),
-                GetParam());
+namespace {
+
+// The run's `inside` probe over (0.5, 1] s holds no flip: the validation bounds.
+void expectNoFlip(const TutorialRun& run, int samples) {
     ASSERT_EQ(run.status, 0) << run.log.substr(run.log.size() > 3000 ? run.log.size() - 3000 : 0);
     const metrics::SampleStatistics s = metrics::pressureFlipStatistics(run);  // of `inside`, the case's probes
-    ASSERT_GT(s.samples, 3000) << "the run must reach 1 s";
+    ASSERT_GT(s.samples, samples) << "the run must reach 1 s";
     std::printf("resonant tank on %s: the inside probe over (0.5, 1] s: mean %.0f Pa, std/mean %.2f, %.1f %% zero "
                 "samples, RMS second difference / mean %.3f\n",
                 run.backend.c_str(), s.mean, s.noise, 100 * s.zeroFraction, s.swing);
@@ -66,6 +73,23 @@ TEST_P(ResonantTank2D, WithTheGradientOverTheLaplaciansRadiusThePressureDoesNotF
     EXPECT_LT(s.noise, 0.4);
     EXPECT_LT(s.swing, 0.5);
     EXPECT_GT(s.mean, 600);  // rho g times ~0.09 m of water above it, give or take the wave
+}
+
+}  // namespace
+
+TEST_P(ResonantTank2D, WithTheGradientOverTheLaplaciansRadiusThePressureDoesNotFlip) {
+    expectNoFlip(runCase(writeCase("resonant-tank-" + GetParam(),
+                                   resonantTank("{ numberDensity 2.1; gradient 3.5; laplacian 3.5; }")),
+                         GetParam()),
+                 3000);
+}
+
+TEST_P(ResonantTank2D, AtHalfTheStepTheReferenceStepKeepsTheDensityTermFromFlippingThePressure) {
+    expectNoFlip(runCase(writeCase("resonant-tank-half-step-" + GetParam(),
+                                   resonantTank("{ numberDensity 2.1; gradient 3.5; laplacian 3.5; }", "7.5e-5",
+                                                "referenceDeltaT 1.5e-4; ")),
+                         GetParam()),
+                 6000);
 }
 
 INSTANTIATE_TEST_SUITE_P(OnEveryBackend, ResonantTank2D, testing::ValuesIn(validationBackends()),

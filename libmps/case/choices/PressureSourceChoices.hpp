@@ -17,7 +17,8 @@ enum class PressureSourceType : int {
 inline const ChoiceTable<PressureSourceType>& pressureSourceChoices() {
     static const ChoiceTable<PressureSourceType> table{"pressureSource",
                                                        "PRESSURE_SOURCE",
-                                                       {{"gamma", &SchemeSettings::gamma, 0, 1}},
+                                                       {{"gamma", &SchemeSettings::gamma, 0, 1},
+                                                        {"referenceDeltaT", &SchemeSettings::referenceDeltaT, 0, 1}},
                                                        {
                                                            {"density",
                                                             PressureSourceType::Density,
@@ -27,7 +28,7 @@ inline const ChoiceTable<PressureSourceType>& pressureSourceChoices() {
                                                            {"mixed",
                                                             PressureSourceType::Mixed,
                                                             MPS_FORMULA(MPS_SOURCE_MIXED),
-                                                            {"gamma"},
+                                                            {"gamma", "referenceDeltaT"},
                                                             "Tanaka & Masunaga 2010, Lee et al. 2011"},
                                                            {"higherOrder",
                                                             PressureSourceType::HigherOrder,

@@ -101,9 +101,11 @@ def regularisation(label, tutorial):
 SLOSHING_HISTORY = {
     "tutorial": "sloshing3D",
     "metrics": "pressureHistory",
-    # Every point against the tutorial's own solve in double (CG + multigrid to 1e-6), so that a looser tolerance
-    # or another preconditioner shows what it changes, not only what single precision changes beside it.
+    # Every point against one run: double, CG + multigrid to 1e-6. So a looser tolerance or another preconditioner
+    # shows what it changes in the history, not only what single precision changes beside it. The grid is made
+    # around that solve ("single" is single precision alone), not the tutorial's (1e-4, which this front picked).
     "reference": {"precision": "double", "solver": "CG", "preconditioner": "multigrid", "tolerance": 1e-6},
+    "around": {"tolerance": 1e-6},
     "endTime": 1.8,
     "controlDict": ["writeInterval 0.9;", "purgeWrite 1;"],
     "errors": ["pressureHistoryRMS", "pressurePeakError"],
@@ -226,8 +228,7 @@ CASES = {
     # The same at l0 = 0.02 m (32,664 particles, dt 6e-4 s): this 2-core machine's version of it.
     "sloshing3DCoarse": {
         **SLOSHING_HISTORY,
-        "around": {"spacing": 0.02},
-        "controlDict": ["deltaT 6e-4;"] + SLOSHING_HISTORY["controlDict"],
+        "around": {**SLOSHING_HISTORY["around"], "spacing": 0.02, "deltaT": 6e-4},
         "grids": {
             "precision": SLOSHING_HISTORY_GRID,
             # The driver's own test of a case with a reference run, on an OpenCL device: 20 steps.
@@ -262,6 +263,21 @@ CASES = {
                 ("gradient, Laplacian 3.5, single", {"gradientRadius": 3.5, "precision": "single"}),
                 ("surface numberDensity", {"surface": "other"}),
                 ("the HS source", {"source": "higherOrder"}),
+            ],
+            # The flip against the step: the mixed source's density term, gamma rho/dt^2, grows as dt shrinks, and
+            # referenceDeltaT holds it at its value at that step (formulas/PressureSource.h, mps_mixed_gamma).
+            "timeStep": [
+                ("gradient, Laplacian 3.5", {"gradientRadius": 3.5}),
+                ("gradient, Laplacian 3.5, dt 3e-4", {"gradientRadius": 3.5, "deltaT": 3e-4}),
+                ("gradient, Laplacian 3.5, dt 7.5e-5", {"gradientRadius": 3.5, "deltaT": 7.5e-5}),
+                ("gradient, Laplacian 3.5, dt 7.5e-5, referenceDeltaT 1.5e-4",
+                 {"gradientRadius": 3.5, "deltaT": 7.5e-5, "referenceDeltaT": 1.5e-4}),
+                ("gradient, Laplacian 3.5, dt 5e-5", {"gradientRadius": 3.5, "deltaT": 5e-5}),
+                ("gradient, Laplacian 3.5, dt 5e-5, referenceDeltaT 1.5e-4",
+                 {"gradientRadius": 3.5, "deltaT": 5e-5, "referenceDeltaT": 1.5e-4}),
+                ("the seed's radii, dt 3e-4", {"deltaT": 3e-4}),
+                ("the seed's radii, dt 7.5e-5", {"deltaT": 7.5e-5}),
+                ("the seed's radii, referenceDeltaT 3e-4", {"referenceDeltaT": 3e-4}),
             ],
         },
     },
