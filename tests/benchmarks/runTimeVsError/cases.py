@@ -213,6 +213,8 @@ CASES = {
             ] + regularisation("tutorial", {})[1:] + [
                 ("HS source", {"source": "higherOrder"}),
                 ("extrapolated surface", {"surfacePressure": "extrapolated"}),
+                # gamma 0.0025 at the tutorial's 1e-3 s: kept 0.53-0.72 of the swing by hand, against 0.48-0.57.
+                ("referenceDeltaT 2e-3", {"referenceDeltaT": 2e-3}),
             ],
             # The two cheaper solves beside the tutorial's, for another backend's realisation.
             "solver": [("old default", {}), ("tolerance 1e-4", {"tolerance": 1e-4}),
