@@ -39,9 +39,9 @@ std::map<std::string, std::string> resonantTank(const std::string& radii, const 
          "functions { inside { type probes; fields (p); probeLocations ((0.3 0.05 0)); motion tank; } }\n"},
         {"system/mpsSchemes",
          "kernel improved;\nradii " + radii +
-             "\npressureSource { type mixed; gamma 0.01; " + sourceExtra + "}\nsurfaceDetection { type asymmetry; beta 0.97; "
-             "alpha 0.9; }\npressureGradient { type minimum; }\ncollision { enabled yes; distance 0.5; "
-             "coefficient 0.2; }\n"},
+             "\npressureSource { type mixed; gamma 0.01; " + sourceExtra +
+             "}\nsurfaceDetection { type asymmetry; beta 0.97; alpha 0.9; }\npressureGradient { type minimum; }\n"
+             "collision { enabled yes; distance 0.5; coefficient 0.2; }\n"},
         {"system/mpsSolution", "solvers { p { solver CG; preconditioner Jacobi; tolerance 1e-6; } }\n"},
         {"system/particleDict",
          "dimensions 2;\nspacing 0.01;\nregions {\n"
@@ -54,12 +54,6 @@ std::map<std::string, std::string> resonantTank(const std::string& radii, const 
         {"constant/g", "value (0 -9.81 0);\n"},
     };
 }
-
-}  // namespace
-
-class ResonantTank2D : public testing::TestWithParam<std::string> {};
-
-namespace {
 
 // The run's `inside` probe over (0.5, 1] s holds no flip: the validation bounds.
 void expectNoFlip(const TutorialRun& run, int samples) {
@@ -76,6 +70,8 @@ void expectNoFlip(const TutorialRun& run, int samples) {
 }
 
 }  // namespace
+
+class ResonantTank2D : public testing::TestWithParam<std::string> {};
 
 TEST_P(ResonantTank2D, WithTheGradientOverTheLaplaciansRadiusThePressureDoesNotFlip) {
     expectNoFlip(runCase(writeCase("resonant-tank-" + GetParam(),
