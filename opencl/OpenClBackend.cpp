@@ -74,6 +74,7 @@ class OpenClBackend : public Backend {
         groups_ = program_.partialPerItem ? program_.groupsFor(count_) * program_.workGroup
                                           : program_.groupsFor(count_);
         groupSpeed_ = program_.buffer<Real>(groups_);
+        groupCoupledSpeed_ = program_.buffer<Real>(groups_);
         groupBad_ = program_.buffer<cl_int>(groups_);
         groupLost_ = program_.buffer<cl_int>(groups_);
         solver_.emplace(program_, k.model.solver, count_);
@@ -147,10 +148,10 @@ class OpenClBackend : public Backend {
     std::optional<DevicePressureEquation<Real>> equation_;
     std::optional<DevicePressureSolver<Real, Acc>> solver_;
     DeviceSampler<Real> sampler_;
-    cl::Buffer du_[3], motionState_, groupSpeed_, groupBad_, groupLost_;
+    cl::Buffer du_[3], motionState_, groupSpeed_, groupCoupledSpeed_, groupBad_, groupLost_;
     std::vector<Real> motionHost_, solidsHost_;
     cl::Buffer solids_;
-    std::vector<Real> speeds_;  // checkStep's results, read back every step
+    std::vector<Real> speeds_, coupledSpeeds_;  // checkStep's results, read back every step
     std::vector<cl_int> bads_, losts_;
     // What bounds the explicit step's displacements (collide): the fluid's largest speed at the last check, the
     // walls' offsets at the last step, and the bound itself; infinite (the collision sorts) when not known.
@@ -307,17 +308,21 @@ StepReport OpenClBackend<Real, Acc>::checkParticles() {
     const StepConstants& k = constants();
     DeviceParticles<Real>& s = *particles_;
     program_.run("checkStep", count_, n(), s.real[X], s.real[Y], s.real[Z], s.real[U], s.real[V], s.real[W],
-                 s.integer[TYPE], s.integer[INDEX], real(k.domainMin[0]), real(k.domainMin[1]),
-                 real(k.domainMin[2]), real(k.domainMax[0]), real(k.domainMax[1]), real(k.domainMax[2]),
-                 groupSpeed_, groupBad_, groupLost_);
+                 s.real[N_STAR], s.integer[TYPE], s.integer[INDEX], real(k.domainMin[0]),
+                 real(k.domainMin[1]), real(k.domainMin[2]), real(k.domainMax[0]), real(k.domainMax[1]),
+                 real(k.domainMax[2]), groupSpeed_, groupCoupledSpeed_, groupBad_, groupLost_);
     speeds_.resize(groups_);
+    coupledSpeeds_.resize(groups_);
     bads_.resize(groups_);
     losts_.resize(groups_);
     program_.queue.enqueueReadBuffer(groupSpeed_, CL_FALSE, 0, groups_ * sizeof(Real), speeds_.data());
+    program_.queue.enqueueReadBuffer(groupCoupledSpeed_, CL_FALSE, 0, groups_ * sizeof(Real),
+                                     coupledSpeeds_.data());
     program_.queue.enqueueReadBuffer(groupBad_, CL_FALSE, 0, groups_ * sizeof(cl_int), bads_.data());
     program_.queue.enqueueReadBuffer(groupLost_, CL_FALSE, 0, groups_ * sizeof(cl_int), losts_.data());
-    program_.queue.finish();  // one wait for all three
+    program_.queue.finish();  // one wait for all four
     report.maxFluidSpeed = *std::max_element(speeds_.begin(), speeds_.end());
+    report.maxCoupledSpeed = *std::max_element(coupledSpeeds_.begin(), coupledSpeeds_.end());
     largestSpeed_ =
         std::isfinite(report.maxFluidSpeed) ? report.maxFluidSpeed : std::numeric_limits<double>::infinity();
     const cl_int bad = *std::min_element(bads_.begin(), bads_.end());

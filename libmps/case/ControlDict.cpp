@@ -80,10 +80,10 @@ FunctionObjectSettings readFunction(const Entry& entry) {
 }  // namespace
 
 ControlSettings readControlDict(const Dictionary& d) {
-    d.checkKeys({"application", "startFrom", "startTime", "stopAt", "endTime", "deltaT", "adjustTimeStep",
-                 "maxCo", "maxDeltaT", "writeControl", "writeInterval", "writeFormat", "purgeWrite",
-                 "maxStepRetries", "maxSpeedJump", "lostParticles", "maxLostFraction",
-                 "backend", "functions"});
+    d.checkKeys({"application",  "startFrom",      "startTime",       "stopAt",        "endTime",
+                 "deltaT",       "adjustTimeStep", "maxCo",           "maxIsolatedCo", "maxDeltaT",
+                 "writeControl", "writeInterval",  "writeFormat",     "purgeWrite",    "maxStepRetries",
+                 "maxSpeedJump", "lostParticles",  "maxLostFraction", "backend",       "functions"});
     ControlSettings c;
     c.startFromLatest = d.getChoiceOr("startFrom", {"startTime", "latestTime"}, "startTime") == "latestTime";
     c.startTime = d.getScalarOr("startTime", 0.0);
@@ -98,6 +98,9 @@ ControlSettings readControlDict(const Dictionary& d) {
     // A Courant number below 1e-3 makes steps no run ends (1e-300 looped forever); above 10 no MPS run holds.
     if (!(c.maxCo >= 1e-3 && c.maxCo <= 10))
         throw InputError(d.lookup("maxCo").where, "maxCo must lie in [0.001, 10]");
+    c.maxIsolatedCo = d.getScalarOr("maxIsolatedCo", c.maxIsolatedCo);
+    if (!(c.maxIsolatedCo >= 1e-3 && c.maxIsolatedCo <= 10))
+        throw InputError(d.lookup("maxIsolatedCo").where, "maxIsolatedCo must lie in [0.001, 10]");
     c.maxDeltaT = d.getScalarOr("maxDeltaT", c.maxDeltaT);
     if (c.maxDeltaT <= 0) throw InputError(d.lookup("maxDeltaT").where, "maxDeltaT must be > 0");
     std::string control =

@@ -32,6 +32,7 @@ StepReport Backend::advance(double dt, const std::vector<MotionState>& motions) 
         if (!constants_.solids.empty()) keepOutOfWalls(motions);
         const StepReport check = checkParticles();
         report.maxFluidSpeed = check.maxFluidSpeed;
+        report.maxCoupledSpeed = check.maxCoupledSpeed;
         report.badParticle = check.badParticle;
         report.lostParticle = check.lostParticle;
     });

@@ -128,8 +128,11 @@ StepReport ReferenceBackend::checkParticles() {
     StepReport report;
     for (std::size_t i = 0; i < s.size(); ++i) {
         const int verdict = particleVerdict(constants(), s.type[i], s.x[i], s.y[i], s.z[i], s.u[i], s.v[i], s.w[i]);
-        if (verdict == MPS_PARTICLE_GOOD && s.type[i] == MPS_FLUID)
-            report.maxFluidSpeed = std::max(report.maxFluidSpeed, mps_speed(s.u[i], s.v[i], s.w[i]));
+        if (verdict == MPS_PARTICLE_GOOD && s.type[i] == MPS_FLUID) {
+            const double speed = mps_speed(s.u[i], s.v[i], s.w[i]);
+            report.maxFluidSpeed = std::max(report.maxFluidSpeed, speed);
+            if (mps_has_neighbours(s.n[i])) report.maxCoupledSpeed = std::max(report.maxCoupledSpeed, speed);
+        }
         if (verdict == MPS_PARTICLE_BAD && report.badParticle < 0) report.badParticle = static_cast<int>(i);
         if (verdict == MPS_PARTICLE_LOST && report.lostParticle < 0) report.lostParticle = static_cast<int>(i);
     }

@@ -18,7 +18,10 @@ struct PressureSolveReport {
 };
 
 struct StepReport {
-    double maxFluidSpeed = 0;  // for the Courant number, over the fluid inside the domain
+    double maxFluidSpeed = 0;  // over the fluid inside the domain
+    // The same over the fluid particles with a neighbour (number density above 0): what is left out is spray
+    // in free flight, which no operator of the step couples to (courantSpeed in run/TimeControl.hpp).
+    double maxCoupledSpeed = 0;
     // Index of a particle that is not finite, or of a wall or dummy particle outside the domain: the step
     // diverged.
     int badParticle = -1;

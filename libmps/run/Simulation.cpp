@@ -78,7 +78,7 @@ class Run {
     std::optional<LostParticles> lost_;
     long nextFrame_ = 0;
     double lastWritten_ = -1e300;
-    double maxSpeed_ = 0;
+    double maxSpeed_ = 0;  // courantSpeed of the last step kept
     double startTime_ = 0;
     long firstStep_ = 0;  // the step this run started from
     std::chrono::steady_clock::time_point wallStart_;
@@ -214,10 +214,11 @@ void Run::logStep(const StepReport& report) {
          << "deltaT = " << clock_->stepTaken() << "\n"
          << "Co = " << clock_->courant() << "  (max fluid speed " << report.maxFluidSpeed << " m/s)\n";
     // A fixed step the flow has outgrown: issue 12 found Co going from 0.6 to 58 without a word.
-    const double courant = report.maxFluidSpeed * clock_->stepTaken() / case_.particles.spacing;
+    const double speed = courantSpeed(case_.control, report);
+    const double courant = speed * clock_->stepTaken() / case_.particles.spacing;
     if (!case_.control.adjustTimeStep && courant > courantWarned_) {
-        log_ << "Warning: the step's Courant number is " << courant << " (fixed deltaT " << case_.control.deltaT
-             << " s, fluid speed " << report.maxFluidSpeed << " m/s), above " << courantWarned_
+        log_ << "Warning: the step's Courant number is " << courant << " (fixed deltaT "
+             << case_.control.deltaT << " s, fluid speed " << speed << " m/s), above " << courantWarned_
              << ": the step is too large for this flow; adjustTimeStep yes with maxCo limits it\n";
         while (courantWarned_ < courant) courantWarned_ *= 2;
     }
@@ -368,7 +369,7 @@ int Run::loop() {
             return stopWithGoodState();
         backend_->keepGoodState();
         clock_->advance();
-        maxSpeed_ = report.maxFluidSpeed;
+        maxSpeed_ = courantSpeed(case_.control, report);
         logStep(report);
         if (!functions_.empty()) {
             PhaseTimers::Scope scope(timers_, "function objects");

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "case/ControlDict.hpp"
+#include "mps/StepReport.hpp"
 
 namespace mps {
 
@@ -15,6 +16,10 @@ struct TimeStepCollapse : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+// The speed of a step that the Courant number is taken of: its fastest fluid particle, where one without a
+// neighbour (spray in free flight) counts maxCo / maxIsolatedCo of its speed (at most all of it).
+double courantSpeed(const ControlSettings& control, const StepReport& report);
+
 class TimeControl {
   public:
     // `spacing` is l0 of the Courant number u dt / l0; `time`, `step` and
@@ -22,7 +27,7 @@ class TimeControl {
     TimeControl(const ControlSettings& control, double spacing, double time, long step, double deltaT);
 
     bool finished() const;
-    // The step to take from the current time, given the fastest fluid speed;
+    // The step to take from the current time, given courantSpeed of the last step;
     // throws TimeStepCollapse where the Courant limit makes it too small.
     double nextDeltaT(double maxSpeed);
     // The step nextDeltaT returned, halved, for a step taken again from its

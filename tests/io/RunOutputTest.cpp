@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <csignal>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -322,6 +323,41 @@ TEST(RunOutput, AFluidParticleThatLeavesTheDomainIsTakenOutAndCounted) {
               std::string::npos) << log;
     EXPECT_NE(log.find("Lost particles: 50 of 50 fluid particles (100 %) in all"), std::string::npos) << log;
     EXPECT_TRUE(std::filesystem::exists(dir / "postProcessing/lostParticles/0.14/lostParticles"));
+}
+
+// A drop with no particle within the number-density radius is spray in free flight: the step holds it to
+// maxIsolatedCo (default 1) instead of maxCo. Co-limited, dt = C l0 / (g t) takes g t^2 / (2 C l0) steps to
+// t: 61 at C = 1 and 306 at maxCo 0.2 to 0.35 s here; with the first step's 1e-3 s and its 20 % growth a
+// step, dt = min(1.2 dt', C l0 / v) steps 72 and 308 times. The drop falls as freely either way.
+TEST(RunOutput, SprayInFreeFlightIsHeldToMaxIsolatedCo) {
+    const auto steps = [](const std::string& name, const std::string& extra) {
+        auto files = test::smallCase2D();
+        files["system/particleDict"] =
+            "dimensions 2;\nspacing 0.01;\n"
+            "regions\n{\n    drop { type fluid; shape box; min (0.045 0.895); max (0.055 0.905); }\n"
+            "    tank { type wall; shape container; min (0 0); max (0.1 1); wallLayers 2; dummyLayers 2; "
+            "}\n}\n";
+        files["system/controlDict"] =
+            "endTime 0.35;\ndeltaT 1e-3;\nadjustTimeStep yes;\nmaxCo 0.2;\nmaxDeltaT 0.02;\n" + extra +
+            "writeControl runTime;\nwriteInterval 0.35;\nbackend { type cpu; }\n";
+        auto dir = test::writeCase(name, files);
+        std::string log;
+        EXPECT_EQ(run(dir, &log), Success) << log;
+        const RestartState end = readRestart(*latestRestart(dir));
+        EXPECT_EQ(end.time, 0.35);
+        EXPECT_EQ(end.particles.count(ParticleType::Fluid), 1u);
+        // -g t, and y0 - g t^2 / 2 less sum(g dt^2): 1.1 cm at 72 steps.
+        for (std::size_t i = 0; i < end.particles.size(); ++i)
+            if (end.particles.type[i] == 0) {
+                EXPECT_NEAR(end.particles.v[i], -9.81 * 0.35, 1e-9);
+                EXPECT_NEAR(end.particles.y[i], 0.9 - 0.5 * 9.81 * 0.35 * 0.35, 0.015);
+            }
+        return end.step;
+    };
+    const long spray = steps("run-spray", ""), held = steps("run-spray-held", "maxIsolatedCo 0.2;\n");
+    std::printf("a drop falling 0.6 m: %ld steps with maxIsolatedCo 1, %ld at maxCo 0.2\n", spray, held);
+    EXPECT_NEAR(spray, 72, 2);
+    EXPECT_NEAR(held, 308, 2);
 }
 
 // A step that would take the lost fluid past maxLostFraction is a divergence:

@@ -696,6 +696,29 @@ TEST(OpenClBackend, FlagsTheFirstParticleThatLeavesTheDomain) {
     EXPECT_EQ(back.y[wall + 7], s.particles.y[wall + 7]);
 }
 
+// A drop thrown from the water with no particle within the number-density radius is spray: its speed is the
+// fluid's fastest, not the coupled fluid's (which the Courant limit takes whole; courantSpeed in
+// run/TimeControl.hpp).
+TEST(OpenClBackend, TellsSprayFromTheCoupledFluid) {
+    CaseSetup s(tutorial("hydrostaticTank2D"));
+    const std::size_t drop =
+        std::find(s.particles.type.begin(), s.particles.type.end(), MPS_FLUID) - s.particles.type.begin();
+    const double top = *std::max_element(s.particles.y.begin(), s.particles.y.end());
+    s.particles.x[drop] = 0.5 * (s.k.domainMin[0] + s.k.domainMax[0]);
+    s.particles.y[drop] = top + 0.5 * (s.k.domainMax[1] - top);  // far above the tank's walls
+    s.particles.u[drop] = 1, s.particles.v[drop] = 3;
+    auto device = openCl(s);
+    ReferenceBackend reference(s.k);
+    reference.setState(s.particles);
+    device->setState(s.particles);
+    const StepReport got = device->advance(2e-4, {}), want = reference.advance(2e-4, {});
+    const double fall = std::hypot(1.0, 3 - 9.81 * 2e-4);
+    EXPECT_NEAR(want.maxFluidSpeed, fall, 1e-9);
+    EXPECT_NEAR(got.maxFluidSpeed, fall, 1e-5);
+    EXPECT_LT(want.maxCoupledSpeed, 0.05);  // the still water's
+    EXPECT_NEAR(got.maxCoupledSpeed, want.maxCoupledSpeed, 1e-4);
+}
+
 // Issue 12, finding 12: a run on the device takes the same fluid particles out
 // at the same steps as the reference, and goes on with the rest.
 TEST(OpenClBackend, TakesOutTheSameLostParticlesAsTheReference) {

@@ -107,8 +107,9 @@ TEST(CaseErrors, UnknownKeywordListsTheValidOnes) {
     EXPECT_EQ(
         caseError(files, "case-unknown-key"),
         "system/controlDict:4: unknown keyword 'writeIntervall' in this file; valid: application startFrom "
-        "startTime stopAt endTime deltaT adjustTimeStep maxCo maxDeltaT writeControl writeInterval "
-        "writeFormat purgeWrite maxStepRetries maxSpeedJump lostParticles maxLostFraction backend functions");
+        "startTime stopAt endTime deltaT adjustTimeStep maxCo maxIsolatedCo maxDeltaT writeControl "
+        "writeInterval writeFormat purgeWrite maxStepRetries maxSpeedJump lostParticles maxLostFraction "
+        "backend functions");
 }
 
 // Issue 12, finding 12: what happens to a fluid particle that leaves the domain, and how many may.
@@ -274,6 +275,10 @@ TEST(CaseErrors, TimesWithWhichARunCannotEndAreRefused) {
                                     "writeControl timeStep;\nwriteInterval 10;"),
                         "case-tiny-co"),
               "system/controlDict:4: maxCo must lie in [0.001, 10]");
+    EXPECT_EQ(caseError(controlDict("endTime 1;\ndeltaT 1e-4;\nadjustTimeStep yes;\nmaxIsolatedCo 0;\n"
+                                    "writeControl timeStep;\nwriteInterval 10;"),
+                        "case-zero-isolated-co"),
+              "system/controlDict:4: maxIsolatedCo must lie in [0.001, 10]");
     EXPECT_EQ(caseError(controlDict("endTime 1;\ndeltaT 1e-4;\nwriteControl timeStep;\nwriteInterval 1e300;"),
                         "case-huge-interval"),
               "system/controlDict:4: writeInterval counts steps with writeControl timeStep: it must be a whole "

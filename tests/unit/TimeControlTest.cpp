@@ -158,3 +158,22 @@ TEST(TimeName, IsShortAndLeavesOutAFixedStepsRounding) {
     EXPECT_EQ(mps::timeName(6.96209999999), "6.9621");
     EXPECT_EQ(mps::timeName(3.2106), "3.2106");
 }
+
+// Spray in free flight (a fluid particle without a neighbour) is held to maxIsolatedCo instead of maxCo:
+// damBreak3D's drops falling outside the tank held its step at a third.
+TEST(TimeControl, TheCourantSpeedCountsSprayAtItsShare) {
+    ControlSettings c;
+    c.maxCo = 0.2;
+    c.maxIsolatedCo = 1;
+    mps::StepReport r;
+    r.maxFluidSpeed = 9;                             // a drop with no neighbour
+    r.maxCoupledSpeed = 1;                           // the flow
+    EXPECT_DOUBLE_EQ(mps::courantSpeed(c, r), 1.8);  // the drop at 0.2 of its speed: one spacing a step
+    r.maxCoupledSpeed = 2;
+    EXPECT_DOUBLE_EQ(mps::courantSpeed(c, r), 2);
+    c.maxIsolatedCo = 0.1;  // at or below maxCo: held to maxCo as all others
+    EXPECT_DOUBLE_EQ(mps::courantSpeed(c, r), 9);
+    c.maxIsolatedCo = 1;
+    r.maxFluidSpeed = r.maxCoupledSpeed = 3;  // no spray: the fluid's fastest
+    EXPECT_DOUBLE_EQ(mps::courantSpeed(c, r), 3);
+}
