@@ -13,7 +13,7 @@ struct RestartState {
     double time = 0;
     long step = 0;
     double deltaT = 0;    // the step size the time control carries on with
-    double maxSpeed = 0;  // fastest fluid speed of the last step, for the next Courant limit
+    double maxSpeed = 0;  // courantSpeed of the last step (run/TimeControl.hpp), for the next Courant limit
     long nextFrame = 0;   // index of the next VTK/<case>_<i>.vtu
     Particles particles;
 };
