@@ -69,6 +69,7 @@ class OpenClBackend : public Backend {
         cells_.emplace(program_, count_, k.domainMin, k.domainMax, k.model.largestRadius(),
                        cellReachFor(rowLanes_), k.dimensions);
         for (cl::Buffer& b : du_) b = program_.buffer<Real>(count_);
+        isolated_ = program_.buffer<cl_int>(count_);
         equation_.emplace(program_, count_);
         // checkStep's results: one per work-group, or one per work-item on CPU devices (check.cl).
         groups_ = program_.partialPerItem ? program_.groupsFor(count_) * program_.workGroup
@@ -149,6 +150,7 @@ class OpenClBackend : public Backend {
     std::optional<DevicePressureSolver<Real, Acc>> solver_;
     DeviceSampler<Real> sampler_;
     cl::Buffer du_[3], motionState_, groupSpeed_, groupCoupledSpeed_, groupBad_, groupLost_;
+    cl::Buffer isolated_;  // numberDensity's: no other particle within the largest radius
     std::vector<Real> motionHost_, solidsHost_;
     cl::Buffer solids_;
     std::vector<Real> speeds_, coupledSpeeds_;  // checkStep's results, read back every step
@@ -264,7 +266,7 @@ void OpenClBackend<Real, Acc>::numberDensityAndSurface() {
     program_.run("numberDensity", count_, n(), s.real[X], s.real[Y], s.real[Z], s.integer[TYPE], cells_->grid,
                  real(m.reNumberDensity), real(m.n0NumberDensity), real(m.beta),
                  real(mps_asymmetry_threshold(m.alpha, m.F0)), real(m.largestRadius()),
-                 static_cast<cl_int>(cells_->listNear), s.real[N_STAR], s.integer[SURFACE]);
+                 static_cast<cl_int>(cells_->listNear), s.real[N_STAR], s.integer[SURFACE], isolated_);
 }
 
 template <class Real, class Acc>
@@ -308,9 +310,9 @@ StepReport OpenClBackend<Real, Acc>::checkParticles() {
     const StepConstants& k = constants();
     DeviceParticles<Real>& s = *particles_;
     program_.run("checkStep", count_, n(), s.real[X], s.real[Y], s.real[Z], s.real[U], s.real[V], s.real[W],
-                 s.real[N_STAR], s.integer[TYPE], s.integer[INDEX], real(k.domainMin[0]),
-                 real(k.domainMin[1]), real(k.domainMin[2]), real(k.domainMax[0]), real(k.domainMax[1]),
-                 real(k.domainMax[2]), groupSpeed_, groupCoupledSpeed_, groupBad_, groupLost_);
+                 isolated_, s.integer[TYPE], s.integer[INDEX], real(k.domainMin[0]), real(k.domainMin[1]),
+                 real(k.domainMin[2]), real(k.domainMax[0]), real(k.domainMax[1]), real(k.domainMax[2]),
+                 groupSpeed_, groupCoupledSpeed_, groupBad_, groupLost_);
     speeds_.resize(groups_);
     coupledSpeeds_.resize(groups_);
     bads_.resize(groups_);

@@ -14,10 +14,6 @@
 /* The speed |u|, whose largest over the fluid sets the Courant number. */
 MPS_INLINE mps_real mps_speed(mps_real u, mps_real v, mps_real w) { return sqrt(u * u + v * v + w * w); }
 
-/* Whether a particle of number density n (any scale) had a particle within the number-density radius: the
- * kernel is positive inside it. One without is spray in free flight, held to maxIsolatedCo. */
-MPS_INLINE bool mps_has_neighbours(mps_real n) { return n > 0; }
-
 MPS_INLINE bool mps_particle_is_finite(mps_real x, mps_real y, mps_real z, mps_real u, mps_real v,
                                        mps_real w) {
     return isfinite(x) && isfinite(y) && isfinite(z) && isfinite(u) && isfinite(v) && isfinite(w);

@@ -13,7 +13,10 @@ namespace mps {
 
 namespace {
 
-constexpr char magic[8] = {'c', 'l', 'M', 'P', 'S', 'r', 's', '1'};
+// Format 2 holds the Courant speed after the largest speed; a format-1 state (before maxIsolatedCo) is read
+// with the one as the other, which it was then.
+constexpr char magic[8] = {'c', 'l', 'M', 'P', 'S', 'r', 's', '2'};
+constexpr char magicFormat1[8] = {'c', 'l', 'M', 'P', 'S', 'r', 's', '1'};
 
 template <class T>
 void put(std::ostream& out, const T& value) {
@@ -44,6 +47,7 @@ void forEachArray(Particles& p, Double onDouble, Int onInt) {
 
 // The fixed head of a state file: magic, dimensions, particle count, time.
 struct Header {
+    int format = 0;
     std::int32_t dims = 0;
     std::int64_t count = 0;
     double time = 0;
@@ -52,7 +56,13 @@ struct Header {
 bool readHeader(std::istream& in, Header& h) {
     char head[sizeof magic];
     in.read(head, sizeof head);
-    if (!in || std::memcmp(head, magic, sizeof magic) != 0) return false;
+    if (!in) return false;
+    if (std::memcmp(head, magic, sizeof magic) == 0)
+        h.format = 2;
+    else if (std::memcmp(head, magicFormat1, sizeof magic) == 0)
+        h.format = 1;
+    else
+        return false;
     get(in, h.dims);
     get(in, h.count);
     get(in, h.time);
@@ -74,6 +84,7 @@ std::filesystem::path writeRestart(const std::filesystem::path& caseDir, const R
         put(out, static_cast<std::int64_t>(state.step));
         put(out, state.deltaT);
         put(out, state.maxSpeed);
+        put(out, state.courantSpeed);
         put(out, static_cast<std::int64_t>(state.nextFrame));
         Particles& p = const_cast<Particles&>(state.particles);  // forEachArray only reads here
         forEachArray(
@@ -95,6 +106,8 @@ RestartState readRestart(const std::filesystem::path& file) {
     get(in, step);
     get(in, s.deltaT);
     get(in, s.maxSpeed);
+    s.courantSpeed = s.maxSpeed;
+    if (h.format >= 2) get(in, s.courantSpeed);
     get(in, frame);
     s.step = static_cast<long>(step);
     s.nextFrame = static_cast<long>(frame);

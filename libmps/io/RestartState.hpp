@@ -12,9 +12,11 @@ namespace mps {
 struct RestartState {
     double time = 0;
     long step = 0;
-    double deltaT = 0;    // the step size the time control carries on with
-    double maxSpeed = 0;  // courantSpeed of the last step (run/TimeControl.hpp), for the next Courant limit
-    long nextFrame = 0;   // index of the next VTK/<case>_<i>.vtu
+    double deltaT = 0;  // the step size the time control carries on with
+    // The fluid's fastest speed of the last step (for the jump check and the backend's bounds), and its
+    // courantSpeed (run/TimeControl.hpp), for the next Courant limit.
+    double maxSpeed = 0, courantSpeed = 0;
+    long nextFrame = 0;  // index of the next VTK/<case>_<i>.vtu
     Particles particles;
 };
 

@@ -131,7 +131,9 @@ StepReport ReferenceBackend::checkParticles() {
         if (verdict == MPS_PARTICLE_GOOD && s.type[i] == MPS_FLUID) {
             const double speed = mps_speed(s.u[i], s.v[i], s.w[i]);
             report.maxFluidSpeed = std::max(report.maxFluidSpeed, speed);
-            if (mps_has_neighbours(s.n[i])) report.maxCoupledSpeed = std::max(report.maxCoupledSpeed, speed);
+            // The list of this step's number density: every particle within the largest radius.
+            if (neighbours_.begin(i) != neighbours_.end(i))
+                report.maxCoupledSpeed = std::max(report.maxCoupledSpeed, speed);
         }
         if (verdict == MPS_PARTICLE_BAD && report.badParticle < 0) report.badParticle = static_cast<int>(i);
         if (verdict == MPS_PARTICLE_LOST && report.lostParticle < 0) report.lostParticle = static_cast<int>(i);

@@ -19,8 +19,8 @@ struct PressureSolveReport {
 
 struct StepReport {
     double maxFluidSpeed = 0;  // over the fluid inside the domain
-    // The same over the fluid particles with a neighbour (number density above 0): what is left out is spray
-    // in free flight, which no operator of the step couples to (courantSpeed in run/TimeControl.hpp).
+    // The same over the fluid particles with another particle within the largest radius: what is left out is
+    // spray in free flight, which no operator of the step couples to (courantSpeed in run/TimeControl.hpp).
     double maxCoupledSpeed = 0;
     // Index of a particle that is not finite, or of a wall or dummy particle outside the domain: the step
     // diverged.

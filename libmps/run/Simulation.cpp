@@ -78,7 +78,8 @@ class Run {
     std::optional<LostParticles> lost_;
     long nextFrame_ = 0;
     double lastWritten_ = -1e300;
-    double maxSpeed_ = 0;  // courantSpeed of the last step kept
+    double maxSpeed_ = 0;      // the fluid's fastest speed of the last step kept
+    double courantSpeed_ = 0;  // its courantSpeed (run/TimeControl.hpp), for the next step
     double startTime_ = 0;
     long firstStep_ = 0;  // the step this run started from
     std::chrono::steady_clock::time_point wallStart_;
@@ -143,6 +144,7 @@ void Run::start(const BackendFactory& makeBackend) {
         startTime_ = restart->time;
         clock_.emplace(control, case_.particles.spacing, restart->time, restart->step, restart->deltaT);
         maxSpeed_ = restart->maxSpeed;
+        courantSpeed_ = restart->courantSpeed;
         nextFrame_ = restart->nextFrame;
         pvd_.resumeAt(restart->time);
         lastWritten_ = restart->time;
@@ -172,7 +174,8 @@ void Run::write(double time) {
     const std::string file = case_.name + "_" + std::to_string(nextFrame_++) + ".vtu";
     writeVtu(case_.dir / "VTK" / file, particles_, case_.control.binary);
     pvd_.add(time, file);
-    writeRestart(case_.dir, {time, clock_->step(), clock_->deltaT(), maxSpeed_, nextFrame_, particles_});
+    writeRestart(case_.dir,
+                 {time, clock_->step(), clock_->deltaT(), maxSpeed_, courantSpeed_, nextFrame_, particles_});
     purgeRestarts(case_.dir, case_.control.purgeWrite);
     lastWritten_ = time;
     log_ << "Writing frame " << file << " at time " << time << "\n";
@@ -214,11 +217,10 @@ void Run::logStep(const StepReport& report) {
          << "deltaT = " << clock_->stepTaken() << "\n"
          << "Co = " << clock_->courant() << "  (max fluid speed " << report.maxFluidSpeed << " m/s)\n";
     // A fixed step the flow has outgrown: issue 12 found Co going from 0.6 to 58 without a word.
-    const double speed = courantSpeed(case_.control, report);
-    const double courant = speed * clock_->stepTaken() / case_.particles.spacing;
+    const double courant = report.maxFluidSpeed * clock_->stepTaken() / case_.particles.spacing;
     if (!case_.control.adjustTimeStep && courant > courantWarned_) {
-        log_ << "Warning: the step's Courant number is " << courant << " (fixed deltaT "
-             << case_.control.deltaT << " s, fluid speed " << speed << " m/s), above " << courantWarned_
+        log_ << "Warning: the step's Courant number is " << courant << " (fixed deltaT " << case_.control.deltaT
+             << " s, fluid speed " << report.maxFluidSpeed << " m/s), above " << courantWarned_
              << ": the step is too large for this flow; adjustTimeStep yes with maxCo limits it\n";
         while (courantWarned_ < courant) courantWarned_ *= 2;
     }
@@ -336,7 +338,7 @@ int Run::loop() {
     while (!clock_->finished()) {
         double dt = 0;
         try {
-            dt = clock_->nextDeltaT(maxSpeed_);
+            dt = clock_->nextDeltaT(courantSpeed_);
         } catch (const TimeStepCollapse& e) {
             std::ostringstream line;
             line << "Error: the run diverged at time " << clock_->time() << " (step " << clock_->step() + 1
@@ -369,7 +371,8 @@ int Run::loop() {
             return stopWithGoodState();
         backend_->keepGoodState();
         clock_->advance();
-        maxSpeed_ = courantSpeed(case_.control, report);
+        maxSpeed_ = report.maxFluidSpeed;
+        courantSpeed_ = courantSpeed(case_.control, report);
         logStep(report);
         if (!functions_.empty()) {
             PhaseTimers::Scope scope(timers_, "function objects");

@@ -4,8 +4,6 @@
 #include <cmath>
 #include <sstream>
 
-#include "run/TimeControl.hpp"
-
 namespace mps {
 
 StepVerdict judgeStep(const Case& c, const StepReport& report, double previousSpeed) {
@@ -26,10 +24,9 @@ StepVerdict judgeStep(const Case& c, const StepReport& report, double previousSp
         const double waveSpeed = std::sqrt(std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]) * c.particles.spacing);
         const double reference = std::max(previousSpeed, waveSpeed);
         const double jump = c.control.maxSpeedJump;
-        const double speed = courantSpeed(c.control, report);
-        if (jump > 0 && speed > jump * reference)
-            why << "the largest fluid speed jumped to " << speed << " m/s, more than " << jump << " times "
-                << reference << " m/s";
+        if (jump > 0 && report.maxFluidSpeed > jump * reference)
+            why << "the largest fluid speed jumped to " << report.maxFluidSpeed << " m/s, more than " << jump
+                << " times " << reference << " m/s";
         else if (p.solved && c.pressureSolver.solver != "direct" &&
                  p.finalResidual > unconvergedFactor * std::max(c.pressureSolver.tolerance,
                                                                 c.pressureSolver.relTol * p.initialResidual))

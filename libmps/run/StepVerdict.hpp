@@ -7,8 +7,7 @@
 //     particle outside the domain (and with lostParticles stop a fluid one),
 //     a pressure residual that is not finite;
 //   suspect, kept (with a warning) once the retries are spent: the largest
-//     fluid speed (courantSpeed's: spray without a neighbour counted at its
-//     Courant share) more than maxSpeedJump times the last step's (or than the
+//     fluid speed more than maxSpeedJump times the last step's (or than the
 //     speed sqrt(|g| l0) of a wave of the particles' size, if that is
 //     larger), and a pressure solve that stopped above 100 times its
 //     target (tolerance, or relTol of the initial residual).
@@ -29,7 +28,7 @@ struct StepVerdict {
     std::string reason;  // why not kept
 };
 
-// `previousSpeed` is courantSpeed of the last step kept (0 at the start).
+// `previousSpeed` is the largest fluid speed of the last step kept (0 at the start).
 StepVerdict judgeStep(const Case& c, const StepReport& report, double previousSpeed);
 
 }  // namespace mps

@@ -25,11 +25,11 @@ TimeControl::TimeControl(const ControlSettings& control, double spacing, double 
 
 bool TimeControl::finished() const { return time_ >= control_.endTime - endTolerance * deltaT_; }
 
-// A fluid particle without a neighbour within the number-density radius (spray
-// in free flight) moves ballistically: no operator of the step depends on it,
-// so it needs no maxCo fraction of a spacing a step, only to meet a wall or the
+// A fluid particle with no other particle within the largest radius (spray in
+// free flight) moves ballistically: no operator of the step couples to it, so
+// it needs no maxCo fraction of a spacing a step, only to meet a wall or the
 // fluid before it crosses one: with maxIsolatedCo 1, one spacing a step, it has
-// neighbours (2.1 l0 and more) a step before it could. damBreak3D's spray that
+// neighbours (2.1 l0 and more away) a step before it could. damBreak3D's spray that
 // falls 4 m outside the tank held its step at a third (RESULTS.md, "the step
 // held by spray").
 double courantSpeed(const ControlSettings& control, const StepReport& report) {

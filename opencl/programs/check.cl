@@ -1,11 +1,12 @@
 /* The test after a step (formulas/StepCheck.h) and, per work-group, the
  * fastest speed of the fluid inside the domain, the same over the fluid with a
- * neighbour (number density nStar above 0), and the smallest index of a bad and
- * of a lost particle, so the host reads back one small block per step. */
+ * particle within the largest radius (numberDensity's `isolated` 0), and the
+ * smallest index of a bad and of a lost particle, so the host reads back one
+ * small block per step. */
 
 __kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1))) void checkStep(
     const int count, __global const REAL* x, __global const REAL* y, __global const REAL* z,
-    __global const REAL* u, __global const REAL* v, __global const REAL* w, __global const REAL* nStar,
+    __global const REAL* u, __global const REAL* v, __global const REAL* w, __global const int* isolated,
     __global const int* type, __global const int* index, const REAL minX, const REAL minY, const REAL minZ,
     const REAL maxX, const REAL maxY, const REAL maxZ, __global REAL* groupMaxSpeed,
     __global REAL* groupMaxCoupledSpeed, __global int* groupBadIndex, __global int* groupLostIndex) {
@@ -21,7 +22,7 @@ __kernel __attribute__((reqd_work_group_size(WORK_GROUP, 1, 1))) void checkStep(
             mps_particle_verdict(DIM, type[i], x[i], y[i], z[i], ui, vi, wi, minX, minY, minZ, maxX, maxY, maxZ);
         if (type[i] == MPS_FLUID && verdict != MPS_PARTICLE_LOST)
             speed = verdict == MPS_PARTICLE_BAD ? INFINITY : mps_speed(ui, vi, wi);
-        if (mps_has_neighbours(nStar[i])) coupledSpeed = speed;
+        if (!isolated[i]) coupledSpeed = speed;
         if (verdict == MPS_PARTICLE_BAD) bad = index[i];
         if (verdict == MPS_PARTICLE_LOST) lost = index[i];
     }

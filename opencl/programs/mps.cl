@@ -149,21 +149,25 @@ __kernel void shiftParticles(const int count, __global const REAL* x, __global c
 }
 #endif
 
-/* Number density n* and the surface flag (formulas/SurfaceDetection.h). */
+/* Number density n* and the surface flag (formulas/SurfaceDetection.h), and whether
+ * no other particle lies within the largest radius (spray in free flight, which
+ * checkStep leaves out of the coupled fluid's speed). */
 __kernel void numberDensity(const int count, __global const REAL* x, __global const REAL* y,
                             __global const REAL* z, __global const int* type, GRID_PARAMS, const REAL re,
                             const REAL n0, const REAL beta,
                             const REAL asymmetryThreshold, /* mps_asymmetry_threshold */
                             const REAL largestRadius, const int listNear, /* 0: the lists do not fit */
-                            __global REAL* nStar, __global int* surface) {
+                            __global REAL* nStar, __global int* surface, __global int* isolated) {
     const int i = get_global_id(0);
     if (i >= count) return;
     const REAL xi = x[i], yi = y[i], zi = z[i], re2 = re * re, near2 = largestRadius * largestRadius;
     mps_density_sum sum = {0, {0, 0, 0}};
     int nearby = 0; /* the list of the particles near i (grid.cl), i itself included */
+    int alone = 1;
     FOR_EACH_NEIGHBOUR(xi, yi, zi, j)
         const REAL dx = xi - x[j], dy = yi - y[j], dz = -Z_OFFSET(z, j, zi);
         const REAL r2 = dx * dx + dy * dy + dz * dz;
+        if (j != i && r2 < near2) alone = 0;
 #if NEAR_CAPACITY > 0
         if (r2 < near2 && listNear) {
             if (nearby < NEAR_CAPACITY) nearList[NEAR_AT(i, nearby)] = j;
@@ -178,6 +182,7 @@ __kernel void numberDensity(const int count, __global const REAL* x, __global co
 #endif
     nStar[i] = (REAL)sum.n;
     surface[i] = mps_on_surface(SURFACE_DETECTION, type[i], sum, DIM, n0, beta, asymmetryThreshold) ? 1 : 0;
+    isolated[i] = alone;
 }
 
 /* Source of the pressure equation (formulas/PressureSource.h), and in the same

@@ -325,12 +325,14 @@ TEST(RunOutput, AFluidParticleThatLeavesTheDomainIsTakenOutAndCounted) {
     EXPECT_TRUE(std::filesystem::exists(dir / "postProcessing/lostParticles/0.14/lostParticles"));
 }
 
-// A drop with no particle within the number-density radius is spray in free flight: the step holds it to
+// A drop with no other particle within the largest radius is spray in free flight: the step holds it to
 // maxIsolatedCo (default 1) instead of maxCo. Co-limited, dt = C l0 / (g t) takes g t^2 / (2 C l0) steps to
 // t: 61 at C = 1 and 306 at maxCo 0.2 to 0.35 s here; with the first step's 1e-3 s and its 20 % growth a
-// step, dt = min(1.2 dt', C l0 / v) steps 72 and 308 times. The drop falls as freely either way.
+// step, dt = min(1.2 dt', C l0 / v) steps 72 and 308 times. The drop falls as freely either way, and a run
+// stopped at a write time goes on to the state of the run that went on (the restart keeps the Courant speed
+// beside the fluid's: with the fluid's alone the resumed step would be a fifth).
 TEST(RunOutput, SprayInFreeFlightIsHeldToMaxIsolatedCo) {
-    const auto steps = [](const std::string& name, const std::string& extra) {
+    const auto steps = [](const std::string& name, const std::string& extra, bool restarted = false) {
         auto files = test::smallCase2D();
         files["system/particleDict"] =
             "dimensions 2;\nspacing 0.01;\n"
@@ -338,10 +340,17 @@ TEST(RunOutput, SprayInFreeFlightIsHeldToMaxIsolatedCo) {
             "    tank { type wall; shape container; min (0 0); max (0.1 1); wallLayers 2; dummyLayers 2; "
             "}\n}\n";
         files["system/controlDict"] =
-            "endTime 0.35;\ndeltaT 1e-3;\nadjustTimeStep yes;\nmaxCo 0.2;\nmaxDeltaT 0.02;\n" + extra +
-            "writeControl runTime;\nwriteInterval 0.35;\nbackend { type cpu; }\n";
+            "endTime 0.35;\ndeltaT 1e-3;\nadjustTimeStep yes;\nmaxCo 0.2;\nmaxDeltaT 0.02;\n"
+            "writeControl runTime;\nwriteInterval 0.35;\nbackend { type cpu; }\n" +
+            extra;
         auto dir = test::writeCase(name, files);
         std::string log;
+        if (restarted) {
+            std::ofstream(dir / "system/controlDict", std::ios::app) << "endTime 0.2;\n";
+            EXPECT_EQ(run(dir, &log), Success) << log;
+            std::ofstream(dir / "system/controlDict", std::ios::app)
+                << "startFrom latestTime;\nendTime 0.35;\n";
+        }
         EXPECT_EQ(run(dir, &log), Success) << log;
         const RestartState end = readRestart(*latestRestart(dir));
         EXPECT_EQ(end.time, 0.35);
@@ -352,12 +361,17 @@ TEST(RunOutput, SprayInFreeFlightIsHeldToMaxIsolatedCo) {
                 EXPECT_NEAR(end.particles.v[i], -9.81 * 0.35, 1e-9);
                 EXPECT_NEAR(end.particles.y[i], 0.9 - 0.5 * 9.81 * 0.35 * 0.35, 0.015);
             }
-        return end.step;
+        return std::make_pair(end.step, end.particles.y);
     };
-    const long spray = steps("run-spray", ""), held = steps("run-spray-held", "maxIsolatedCo 0.2;\n");
+    const long spray = steps("run-spray", "").first;
+    const long held = steps("run-spray-held", "maxIsolatedCo 0.2;\n").first;
     std::printf("a drop falling 0.6 m: %ld steps with maxIsolatedCo 1, %ld at maxCo 0.2\n", spray, held);
     EXPECT_NEAR(spray, 72, 2);
     EXPECT_NEAR(held, 308, 2);
+    const auto written = steps("run-spray-written", "writeInterval 0.05;\n");
+    const auto resumed = steps("run-spray-restart", "writeInterval 0.05;\n", true);
+    EXPECT_EQ(resumed.first, written.first);
+    EXPECT_EQ(resumed.second, written.second);
 }
 
 // A step that would take the lost fluid past maxLostFraction is a divergence:

@@ -19,7 +19,6 @@ Case smallCase() { return readCase(test::writeCase("verdict", test::smallCase2D(
 StepReport solved(double speed, double residual) {
     StepReport r;
     r.maxFluidSpeed = speed;
-    r.maxCoupledSpeed = speed;
     r.pressure.solved = true;
     r.pressure.initialResidual = 1;
     r.pressure.finalResidual = residual;
@@ -72,20 +71,6 @@ TEST(StepVerdict, AJumpInSpeedIsSuspectAboveTheWaveSpeedOfTheParticles) {
     EXPECT_FALSE(judgeStep(c, solved(11 * wave, 0), 0).keep);
     c.control.maxSpeedJump = 0;  // off
     EXPECT_TRUE(judgeStep(c, solved(58, 0), 0.6).keep);
-}
-
-// Spray without a neighbour counts at its Courant share (maxCo / maxIsolatedCo, 0.2 here): a drop in free
-// fall at 9 m/s is not a jump from the flow's 0.6 m/s, the same speed in the fluid is.
-TEST(StepVerdict, SprayCountsAtItsCourantShare) {
-    Case c = smallCase();
-    c.control.maxCo = 0.2;
-    c.control.maxIsolatedCo = 1;
-    StepReport spray = solved(9, 0);
-    spray.maxCoupledSpeed = 0.6;
-    EXPECT_TRUE(judgeStep(c, spray, 0.6).keep);
-    EXPECT_FALSE(judgeStep(c, solved(9, 0), 0.6).keep);
-    c.control.maxIsolatedCo = 0.2;  // at maxCo: spray counts whole, as before
-    EXPECT_FALSE(judgeStep(c, spray, 0.6).keep);
 }
 
 TEST(StepVerdict, ASolveThatStopsFarAboveItsTargetIsSuspect) {
