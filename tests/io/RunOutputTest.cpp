@@ -552,3 +552,26 @@ TEST(RunOutput, AFixedStepThatTheFlowOutgrowsIsWarnedOf) {
     // Co reaches 0.49 s x 9.81 m/s^2 x 0.01 s / 0.01 m = 4.8: warned above 1, 2 and 4.
     EXPECT_EQ(bars, (std::vector<double>{1, 2, 4})) << log.substr(0, 3000);
 }
+
+// A state of format 1 (before maxIsolatedCo) has one speed, the fluid's fastest, which was the Courant speed
+// then: it is read as both, and a run goes on from it.
+TEST(RunOutput, AFormatOneRestartStateIsReadWithItsSpeedAsBoth) {
+    auto dir = test::writeCase("run-format-1", adjustableCase(0.004));
+    std::string log;
+    ASSERT_EQ(run(dir, &log), Success) << log;
+    const std::filesystem::path file = *latestRestart(dir);
+    const RestartState now = readRestart(file);
+    // Format 1: magic "clMPSrs1", then dims, count, time, step, deltaT, maxSpeed, and no Courant speed after it.
+    std::string bytes = test::readText(file);
+    const std::size_t courantAt = 8 + 4 + 8 + 8 + 8 + 8 + 8;
+    bytes[7] = '1';
+    bytes.erase(courantAt, sizeof(double));
+    std::ofstream(file, std::ios::binary | std::ios::trunc) << bytes;
+    const RestartState old = readRestart(file);
+    EXPECT_EQ(old.maxSpeed, now.maxSpeed);
+    EXPECT_EQ(old.courantSpeed, now.maxSpeed);
+    EXPECT_EQ(old.step, now.step);
+    EXPECT_EQ(old.particles.x, now.particles.x);
+    std::ofstream(dir / "system/controlDict", std::ios::app) << "endTime 0.006;\n";
+    EXPECT_EQ(run(dir, &log), Success) << log;
+}
