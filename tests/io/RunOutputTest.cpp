@@ -561,7 +561,7 @@ TEST(RunOutput, AFormatOneRestartStateIsReadWithItsSpeedAsBoth) {
     ASSERT_EQ(run(dir, &log), Success) << log;
     const std::filesystem::path file = *latestRestart(dir);
     const RestartState now = readRestart(file);
-    // Format 1: magic "clMPSrs1", then dims, count, time, step, deltaT, maxSpeed, and no Courant speed after it.
+    // Format 1: magic "clMPSrs1", dims, count, time, step, deltaT, maxSpeed, and no Courant speed after it.
     std::string bytes = test::readText(file);
     const std::size_t courantAt = 8 + 4 + 8 + 8 + 8 + 8 + 8;
     bytes[7] = '1';
