@@ -103,7 +103,7 @@ SLOSHING_HISTORY = {
     "metrics": "pressureHistory",
     # Every point against one run: double, CG + multigrid to 1e-6. So a looser tolerance or another preconditioner
     # shows what it changes in the history, not only what single precision changes beside it. The grid is made
-    # around that solve ("single" is single precision alone), not the tutorial's (1e-4, which this front picked).
+    # around that solve ("single" is single precision alone), not the tutorial's (1e-3, which this front picked).
     "reference": {"precision": "double", "solver": "CG", "preconditioner": "multigrid", "tolerance": 1e-6},
     "around": {"tolerance": 1e-6},
     "endTime": 1.8,
