@@ -40,8 +40,8 @@ struct ControlSettings {
     double deltaT = 0;
     bool adjustTimeStep = false;
     double maxCo = 0.2;
-    // The Courant number a fluid particle without a neighbour (spray in free flight) is held to instead of
-    // maxCo; at or below maxCo it is held to maxCo as every other.
+    // The Courant number a fluid particle with no other particle within the largest radius (spray in free
+    // flight) is held to instead of maxCo; at or below maxCo it is held to maxCo as every other.
     double maxIsolatedCo = 1;
     double maxDeltaT = 1e300;
     bool writeByRunTime = false;  // writeControl runTime / adjustableRunTime, else timeStep

@@ -29,9 +29,9 @@ bool TimeControl::finished() const { return time_ >= control_.endTime - endToler
 // free flight) moves ballistically: no operator of the step couples to it, so
 // it needs no maxCo fraction of a spacing a step, only to meet a wall or the
 // fluid before it crosses one: with maxIsolatedCo 1, one spacing a step, it has
-// neighbours (2.1 l0 and more away) a step before it could. damBreak3D's spray that
-// falls 4 m outside the tank held its step at a third (RESULTS.md, "the step
-// held by spray").
+// neighbours (2.1 l0 and more away) a step before it could. damBreak3D's spray
+// that falls 4 m outside the tank held its step at a third (RESULTS.md, "the
+// step held by spray").
 double courantSpeed(const ControlSettings& control, const StepReport& report) {
     const double share = std::min(1.0, control.maxCo / control.maxIsolatedCo);
     return std::max(report.maxCoupledSpeed, share * report.maxFluidSpeed);

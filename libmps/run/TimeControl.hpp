@@ -16,8 +16,9 @@ struct TimeStepCollapse : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-// The speed of a step that the Courant number is taken of: its fastest fluid particle, where one without a
-// neighbour (spray in free flight) counts maxCo / maxIsolatedCo of its speed (at most all of it).
+// The speed of a step that the Courant number is taken of: its fastest fluid particle, where one with no
+// other particle within the largest radius (spray in free flight) counts maxCo / maxIsolatedCo of its speed
+// (at most all of it).
 double courantSpeed(const ControlSettings& control, const StepReport& report);
 
 class TimeControl {

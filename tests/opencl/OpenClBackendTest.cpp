@@ -696,7 +696,7 @@ TEST(OpenClBackend, FlagsTheFirstParticleThatLeavesTheDomain) {
     EXPECT_EQ(back.y[wall + 7], s.particles.y[wall + 7]);
 }
 
-// A drop thrown from the water with no particle within the number-density radius is spray: its speed is the
+// A drop thrown from the water with no other particle within the largest radius is spray: its speed is the
 // fluid's fastest, not the coupled fluid's (which the Courant limit takes whole; courantSpeed in
 // run/TimeControl.hpp).
 TEST(OpenClBackend, TellsSprayFromTheCoupledFluid) {
