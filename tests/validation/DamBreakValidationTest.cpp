@@ -183,9 +183,10 @@ INSTANTIATE_TEST_SUITE_P(OnEveryBackend, DamBreak2D, testing::ValuesIn(validatio
 // SPHERIC Test 2 coarse, for CI: damBreak3D at l0 = 0.04 m (9,750 fluid
 // particles, the box four particles high) to 0.55 s, just past the first
 // impact on the box (0.39 s measured). With the tutorial's radii (the
-// gradient over 3.1 l0) the front arrives 0.059 s late on PoCL, H2 is
-// 0.011 m RMS and H4 0.020 m; with the seed's 2.1 l0 for the gradient it
-// was 0.079 s, 0.021 and 0.018 m, and with all radii at 3.5 l0 H4 was
+// gradient and the Laplacian over 3.5 l0) the front arrives 0.053 s late on
+// PoCL, H2 is 0.012 m RMS and H4 0.019 m (over 3.1 l0: 0.059 s, 0.011 and
+// 0.020 m). With the seed's 2.1 l0 for the gradient it was 0.079 s, 0.021
+// and 0.018 m, and with all radii at 3.5 l0 (the number density too) H4 was
 // 0.044 m. The bounds fail both: an impact within 0.075 s of the measured
 // one, H2 within 0.018 m RMS and H4 within 0.025 m (issue 13's target at
 // the tutorial's spacing is 0.02 m).
