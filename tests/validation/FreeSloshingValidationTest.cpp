@@ -67,8 +67,9 @@ TEST(FreeSloshing2D, TheFirstModeHasTheLinearFrequencyAndKeepsItsSwing) {
     std::printf(" mm: %.2f kept\n", f.kept);
     ASSERT_EQ(f.swings.size(), 5u);
     // Issue 13's targets are 1 % and half the swing. The frequency moves by
-    // about +-1 % with the realisation of the spurious motion that is left
-    // (chaotic: +0.12 % on the cpu reference, +1.04 % and 0.46 kept on PoCL;
+    // about +-1 % and the swing by +-0.1 with the realisation of the spurious
+    // motion that is left (chaotic: +0.37 % and 0.70 kept on the cpu
+    // reference, +1.32 % and 0.45 on PoCL, -0.08 % and 0.50 in single;
     // tutorials/freeSloshing2D/README.md), so the bounds leave that room;
     // the seed's radii (2.1 l0) keep 0.05 and fail them by far.
     std::printf("  targets: frequency within 1 %% %s, half the swing kept %s\n",

@@ -213,8 +213,9 @@ CASES = {
             ] + regularisation("tutorial", {})[1:] + [
                 ("HS source", {"source": "higherOrder"}),
                 ("extrapolated surface", {"surfacePressure": "extrapolated"}),
-                # gamma 0.0025 at the tutorial's 1e-3 s: kept 0.53-0.72 of the swing by hand, against 0.48-0.57.
-                ("referenceDeltaT 2e-3", {"referenceDeltaT": 2e-3}),
+                # The tutorial holds gamma at its value of a 2e-3 s step since 2026-12-25 (0.0025 at its 1e-3 s;
+                # the CSV's "referenceDeltaT 2e-3" rows); its rows before ("old default" there) had gamma 0.01 alone.
+                ("gamma 0.01 alone", {"referenceDeltaT": 0.0}),
             ],
             # The two cheaper solves beside the tutorial's, for another backend's realisation.
             "solver": [("old default", {}), ("tolerance 1e-4", {"tolerance": 1e-4}),
