@@ -51,6 +51,15 @@ class DevicePressureEquation {
                      real(m.reLaplacian), source_, rowCount_);
     }
 
+    // The matrix buffers of an equation this one replaces (a state set again with fewer particles, as when lost
+    // ones are taken out): the entries then fit in them, and ~10^8 of them are not allocated again.
+    void reuseMatrixBuffers(const DevicePressureEquation& before) {
+        if (before.capacity_ <= capacity_) return;
+        capacity_ = before.capacity_;
+        csr.column = before.csr.column;
+        csr.value = before.csr.value;
+    }
+
     // The rows from the source and the row counts of source(); reads back the number of entries.
     void assemble(const StepConstants& k, const DeviceParticles<Real>& s, const GridArgs<Real>& grid) {
         const MpsModel& m = k.model;

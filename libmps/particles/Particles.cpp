@@ -28,11 +28,13 @@ std::size_t Particles::count(ParticleType t) const {
 
 namespace {
 
+// The values before `first` (the first dropped) stay where they are: a lost particle or two of a million
+// moves only the values after it.
 template <class T>
-void keepUndropped(std::vector<T>& values, const std::vector<bool>& drop) {
+void keepUndropped(std::vector<T>& values, const std::vector<bool>& drop, std::size_t first) {
     if (values.size() != drop.size()) return;  // an array the state does not fill (n before a step)
-    std::size_t kept = 0;
-    for (std::size_t i = 0; i < values.size(); ++i)
+    std::size_t kept = first;
+    for (std::size_t i = first; i < values.size(); ++i)
         if (!drop[i]) values[kept++] = values[i];
     values.resize(kept);
 }
@@ -40,8 +42,9 @@ void keepUndropped(std::vector<T>& values, const std::vector<bool>& drop) {
 }  // namespace
 
 void Particles::remove(const std::vector<bool>& drop) {
-    for (auto* a : {&x, &y, &z, &u, &v, &w, &p, &n, &homeX, &homeY, &homeZ}) keepUndropped(*a, drop);
-    for (auto* a : {&surface, &type, &id, &motion}) keepUndropped(*a, drop);
+    const std::size_t first = static_cast<std::size_t>(std::find(drop.begin(), drop.end(), true) - drop.begin());
+    for (auto* a : {&x, &y, &z, &u, &v, &w, &p, &n, &homeX, &homeY, &homeZ}) keepUndropped(*a, drop, first);
+    for (auto* a : {&surface, &type, &id, &motion}) keepUndropped(*a, drop, first);
 }
 
 const char* particleTypeName(int type) {

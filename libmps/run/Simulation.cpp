@@ -296,7 +296,9 @@ int Run::stopWithGoodState() {
 
 bool Run::takeOutLostParticles(const StepReport& report, double time) {
     PhaseTimers::Scope scope(timers_, "lost particles");
-    Particles state = particles_;
+    // In the host copy itself: a copy of a million particles' state cost ~90 ms an event (RESULTS.md, "the finest
+    // run"); what the device does not hold (id, type, motion, home) is the same in it.
+    Particles& state = particles_;
     backend_->getState(state);
     const std::vector<bool> leaving = LostParticles::leaving(state, backend_->constants());
     const std::size_t total =
@@ -313,7 +315,6 @@ bool Run::takeOutLostParticles(const StepReport& report, double time) {
         return false;
     }
     lost_->takeOut(state, leaving, time, clock_->step() + 1, log_);
-    particles_ = state;
     backend_->setState(particles_);  // the step's state with fewer particles, as a restart from it
     return true;
 }
