@@ -28,6 +28,7 @@ class PhaseTimers {
 
     void add(const std::string& phase, double seconds);
     void print(std::ostream& out) const;
+    bool empty() const { return phases_.empty(); }
 
   private:
     std::vector<std::pair<std::string, double>> phases_;  // in order of first use

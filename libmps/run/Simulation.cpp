@@ -70,6 +70,7 @@ class Run {
     std::ostream& log_;
     std::ostream* errors_;
     PhaseTimers timers_;
+    PhaseTimers lostTimers_;  // the parts of "lost particles", to say what an event costs
     Particles particles_;  // host copy: fields are brought here for output
     std::unique_ptr<Backend> backend_;
     std::optional<TimeControl> clock_;
@@ -243,6 +244,10 @@ void Run::logTimes() {
         log_ << "of which, in the step:\n";
         phases->print(log_);
     }
+    if (!lostTimers_.empty()) {
+        log_ << "of which, in taking lost particles out:\n";
+        lostTimers_.print(log_);
+    }
 }
 
 void Run::logProgress(bool last) {
@@ -299,7 +304,11 @@ bool Run::takeOutLostParticles(const StepReport& report, double time) {
     // In the host copy itself: a copy of a million particles' state cost ~90 ms an event (RESULTS.md, "the finest
     // run"); what the device does not hold (id, type, motion, home) is the same in it.
     Particles& state = particles_;
-    backend_->getState(state);
+    {
+        PhaseTimers::Scope part(lostTimers_, "download");
+        backend_->getState(state);
+    }
+    std::optional<PhaseTimers::Scope> host(std::in_place, lostTimers_, "on the host");
     const std::vector<bool> leaving = LostParticles::leaving(state, backend_->constants());
     const std::size_t total =
         lost_->lostSoFar(state) + static_cast<std::size_t>(std::count(leaving.begin(), leaving.end(), true));
@@ -315,6 +324,8 @@ bool Run::takeOutLostParticles(const StepReport& report, double time) {
         return false;
     }
     lost_->takeOut(state, leaving, time, clock_->step() + 1, log_);
+    host.reset();
+    PhaseTimers::Scope part(lostTimers_, "state set on the device");
     backend_->setState(particles_);  // the step's state with fewer particles, as a restart from it
     return true;
 }
