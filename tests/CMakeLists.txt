@@ -34,7 +34,8 @@ mps_test(unit_tests unit
   unit/SurfacePressureTest.cpp
   unit/ConservationTest.cpp
   unit/ArgumentsTest.cpp
-  unit/ChoiceTableTest.cpp)
+  unit/ChoiceTableTest.cpp
+  unit/ParticlesTest.cpp)
 
 mps_test(io_tests io
   io/VtuTest.cpp
