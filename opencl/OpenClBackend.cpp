@@ -70,9 +70,11 @@ class OpenClBackend : public Backend {
                        cellReachFor(rowLanes_), k.dimensions);
         for (cl::Buffer& b : du_) b = program_.buffer<Real>(count_);
         isolated_ = program_.buffer<cl_int>(count_);
-        std::optional<DevicePressureEquation<Real>> before = std::move(equation_);
-        equation_.emplace(program_, count_);
-        if (before) equation_->reuseMatrixBuffers(*before);
+        {  // the equation replaced goes at the end of this block, not after the solver is made
+            std::optional<DevicePressureEquation<Real>> before = std::move(equation_);
+            equation_.emplace(program_, count_);
+            if (before) equation_->reuseMatrixBuffers(*before);
+        }
         // checkStep's results: one per work-group, or one per work-item on CPU devices (check.cl).
         groups_ = program_.partialPerItem ? program_.groupsFor(count_) * program_.workGroup
                                           : program_.groupsFor(count_);

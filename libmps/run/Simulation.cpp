@@ -301,29 +301,32 @@ int Run::stopWithGoodState() {
 
 bool Run::takeOutLostParticles(const StepReport& report, double time) {
     PhaseTimers::Scope scope(timers_, "lost particles");
-    // In the host copy itself: a copy of a million particles' state cost ~90 ms an event (RESULTS.md, "the finest
-    // run"); what the device does not hold (id, type, motion, home) is the same in it.
-    Particles& state = particles_;
+    // Into the host copy itself, not a copy of it (at a million particles a copy cost 64-98 ms an event; RESULTS.md,
+    // "taking a lost particle out"): getState brings back all the device changes, and the rest (id, type, motion,
+    // home) is the same there.
     {
         PhaseTimers::Scope part(lostTimers_, "download");
-        backend_->getState(state);
+        backend_->getState(particles_);
     }
     std::optional<PhaseTimers::Scope> host(std::in_place, lostTimers_, "on the host");
-    const std::vector<bool> leaving = LostParticles::leaving(state, backend_->constants());
-    const std::size_t total =
-        lost_->lostSoFar(state) + static_cast<std::size_t>(std::count(leaving.begin(), leaving.end(), true));
+    const std::vector<bool> leaving = LostParticles::leaving(particles_, backend_->constants());
+    const std::size_t leavingCount = static_cast<std::size_t>(std::count(leaving.begin(), leaving.end(), true));
+    // The device's check is in its precision: a particle it found out may be in in double, and then none left.
+    if (leavingCount == 0) return true;
+    const std::size_t total = lost_->lostSoFar(particles_) + leavingCount;
     if (lost_->tooMany(total)) {
+        const Particles& s = particles_;
         const int i = report.lostParticle;
         std::ostringstream line;
         line << "Error: the run diverged at time " << time << " (step " << clock_->step() + 1 << "): "
              << lost_->describe(total) << " have left the domain, more than maxLostFraction "
-             << case_.control.maxLostFraction << " (system/controlDict) allows; fluid particle id " << state.id[i]
-             << " at (" << state.x[i] << ' ' << state.y[i] << ' ' << state.z[i] << ") with velocity ("
-             << state.u[i] << ' ' << state.v[i] << ' ' << state.w[i] << ") is outside the domain";
+             << case_.control.maxLostFraction << " (system/controlDict) allows; fluid particle id " << s.id[i]
+             << " at (" << s.x[i] << ' ' << s.y[i] << ' ' << s.z[i] << ") with velocity (" << s.u[i] << ' '
+             << s.v[i] << ' ' << s.w[i] << ") is outside the domain";
         reportStop(line.str());
         return false;
     }
-    lost_->takeOut(state, leaving, time, clock_->step() + 1, log_);
+    lost_->takeOut(particles_, leaving, time, clock_->step() + 1, log_);
     host.reset();
     PhaseTimers::Scope part(lostTimers_, "state set on the device");
     backend_->setState(particles_);  // the step's state with fewer particles, as a restart from it
