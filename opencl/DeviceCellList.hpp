@@ -79,6 +79,9 @@ class DeviceCellList {
 
     std::size_t cellCount() const { return cellCount_; }
 
+    // After particles were taken out: the first `count` places of the same buffers.
+    void shrinkTo(std::size_t count) { count_ = std::min(count_, count); }
+
     // Whether numberDensity lists the particles near each one (grid.cl): where the program has room for them,
     // and the lists take at most a quarter of the device's memory (else every walk goes over the cells).
     static bool listsNear(const DeviceProgram& program, std::size_t count) {

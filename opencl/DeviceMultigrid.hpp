@@ -96,6 +96,9 @@ class DeviceMultigrid {
 
     int levels() const { return static_cast<int>(levels_.size()) + 1; }
 
+    // After particles were taken out: the first `n` rows of the same buffers (the cells stay).
+    void shrinkTo(std::size_t n) { n_ = std::min(n_, n); }
+
     // GPUs: the levels of at most this many cells take one launch for all of their cycle (a test sets 0, to run
     // the launches per level on a small system). 4,096 by default (16 times the work-group of 256; on an H200
     // 16,384 and 1,024 were slower, RESULTS.md); CLMPS_MULTIGRID_ONE_LAUNCH_CELLS sets another, for the

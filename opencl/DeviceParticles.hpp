@@ -4,6 +4,7 @@
 // into (swapped in after), and a third that keeps the last good state. The
 // host copy is taken only at write times (download), by host index.
 
+#include <utility>
 #include <vector>
 
 #include "DeviceCellList.hpp"
@@ -60,25 +61,19 @@ class DeviceParticles {
         for (std::size_t i = 0; i < count; ++i) s.surface[index[i]] = surface[i];
     }
 
-    // Sorts by cell at the current positions and reorders the arrays in one launch (cells.cl's gatherParticles):
-    // all but N_STAR and SURFACE, which a step makes after its last sort and reads only after.
+    // Sorts by cell at the current positions and reorders the arrays in one launch (cells.cl's gatherParticles).
     void sortByCell(DeviceCellList<Real>& cells) {
-        const cl_int n = static_cast<cl_int>(count);
         cells.sort(real[X], real[Y], real[Z], integer[INDEX]);
-        if (motion_)
-            program_.run("gatherParticles", count, n, cells.order, real[X], real[Y], real[Z], real[U], real[V],
-                         real[W], real[P], integer[TYPE], integer[INDEX], real[HOME_X], real[HOME_Y],
-                         real[HOME_Z], integer[MOTION], next[X], next[Y], next[Z], next[U], next[V], next[W],
-                         next[P], nextInt_[TYPE], nextInt_[INDEX], next[HOME_X], next[HOME_Y], next[HOME_Z],
-                         nextInt_[MOTION]);
-        else
-            program_.run("gatherParticles", count, n, cells.order, real[X], real[Y], real[Z], real[U], real[V],
-                         real[W], real[P], integer[TYPE], integer[INDEX], next[X], next[Y], next[Z], next[U],
-                         next[V], next[W], next[P], nextInt_[TYPE], nextInt_[INDEX]);
-        for (int a = 0; a < REAL_ARRAYS; ++a)
-            if (a != N_STAR && (a < HOME_X || motion_)) std::swap(real[a], next[a]);
-        for (int a = 0; a < INT_ARRAYS; ++a)
-            if (a != SURFACE && (a != MOTION || motion_)) std::swap(integer[a], nextInt_[a]);
+        gather(cells.order, count);
+    }
+
+    // The particles taken out that are not the first `kept` of `order` (lost.cl's keptOrder): those are the
+    // state now, in that order; `types` is the host's types by host index after it (their INDEX renumbered so,
+    // DeviceLostParticles). The buffers keep their size.
+    void keepOnly(const cl::Buffer& order, std::size_t kept, std::vector<std::int32_t> types) {
+        gather(order, kept);
+        count = kept;
+        typeByIndex = std::move(types);
     }
 
     // Takes the positions and velocities a stage wrote to `next`.
@@ -89,11 +84,31 @@ class DeviceParticles {
     void keep() { copy(real, integer, good_, goodInt_); }
     void restore() { copy(good_, goodInt_, real, integer); }
 
-    const std::size_t count;
-    const std::vector<std::int32_t> typeByIndex;  // by host index, fixed until a particle is taken out
+    std::size_t count;                     // fewer than the buffers hold once particles are taken out (keepOnly)
+    std::vector<std::int32_t> typeByIndex;  // by host index, fixed until a particle is taken out
     cl::Buffer real[REAL_ARRAYS], next[REAL_ARRAYS], integer[INT_ARRAYS];
 
   private:
+    // The first `kept` places take the particles order[0..kept) (all the arrays but N_STAR and SURFACE, which
+    // a step makes after its last sort and reads only after).
+    void gather(const cl::Buffer& order, std::size_t kept) {
+        const cl_int n = static_cast<cl_int>(kept);
+        if (motion_)
+            program_.run("gatherParticles", kept, n, order, real[X], real[Y], real[Z], real[U], real[V],
+                         real[W], real[P], integer[TYPE], integer[INDEX], real[HOME_X], real[HOME_Y],
+                         real[HOME_Z], integer[MOTION], next[X], next[Y], next[Z], next[U], next[V], next[W],
+                         next[P], nextInt_[TYPE], nextInt_[INDEX], next[HOME_X], next[HOME_Y], next[HOME_Z],
+                         nextInt_[MOTION]);
+        else
+            program_.run("gatherParticles", kept, n, order, real[X], real[Y], real[Z], real[U], real[V],
+                         real[W], real[P], integer[TYPE], integer[INDEX], next[X], next[Y], next[Z], next[U],
+                         next[V], next[W], next[P], nextInt_[TYPE], nextInt_[INDEX]);
+        for (int a = 0; a < REAL_ARRAYS; ++a)
+            if (a != N_STAR && (a < HOME_X || motion_)) std::swap(real[a], next[a]);
+        for (int a = 0; a < INT_ARRAYS; ++a)
+            if (a != SURFACE && (a != MOTION || motion_)) std::swap(integer[a], nextInt_[a]);
+    }
+
     void copy(cl::Buffer (&fromReal)[REAL_ARRAYS], cl::Buffer (&fromInt)[INT_ARRAYS],
               cl::Buffer (&toReal)[REAL_ARRAYS], cl::Buffer (&toInt)[INT_ARRAYS]) {
         if (count == 0) return;

@@ -51,6 +51,14 @@ class DevicePressureEquation {
                      real(m.reLaplacian), source_, rowCount_);
     }
 
+    // After particles were taken out: the first `count` rows of the same buffers (the count past the last row
+    // zero again, as the scan of the row counts takes it).
+    void shrinkTo(std::size_t count) {
+        if (count >= count_) return;
+        count_ = count;
+        program_.queue.enqueueFillBuffer(rowCount_, cl_int(0), count * sizeof(cl_int), sizeof(cl_int));
+    }
+
     // The matrix buffers of an equation this one replaces (a state set again with fewer particles, as when lost
     // ones are taken out): the entries then fit in them, and ~10^8 of them are not allocated again.
     void reuseMatrixBuffers(const DevicePressureEquation& before) {

@@ -19,6 +19,7 @@
 #include <stdexcept>
 
 #include "DeviceCellList.hpp"
+#include "DeviceLostParticles.hpp"
 #include "DeviceParticles.hpp"
 #include "DevicePressureEquation.hpp"
 #include "DevicePressureSolver.hpp"
@@ -48,7 +49,8 @@ class OpenClBackend : public Backend {
                    buildOptions(constants, features, isDouble, isAccDouble, workGroupFor(choice.device),
                                 rowLanes_, oneGroupFor(choice.device)),
                    workGroupFor(choice.device)),
-          sampler_(program_) {
+          sampler_(program_),
+          lost_(program_) {
         if (constants.model.spacing <= 0) throw std::logic_error("the OpenCL backend needs an MPS model");
         if (constants.model.solver.preconditioner == "multigrid") multigridCells(constants);  // fits, or stops here
         log << "Program build: " << program_.buildSeconds << " s (" << program_.options << ")\n";
@@ -75,14 +77,28 @@ class OpenClBackend : public Backend {
             equation_.emplace(program_, count_);
             if (before) equation_->reuseMatrixBuffers(*before);
         }
-        // checkStep's results: one per work-group, or one per work-item on CPU devices (check.cl).
-        groups_ = program_.partialPerItem ? program_.groupsFor(count_) * program_.workGroup
-                                          : program_.groupsFor(count_);
+        groups_ = checkGroupsFor(count_);
         groupSpeed_ = program_.buffer<Real>(groups_);
         groupCoupledSpeed_ = program_.buffer<Real>(groups_);
         groupBad_ = program_.buffer<cl_int>(groups_);
         groupLost_ = program_.buffer<cl_int>(groups_);
         solver_.emplace(program_, k.model.solver, count_);
+        if (count_ == 0) return;
+        findNeighbours();
+        numberDensityAndSurface();
+        program_.queue.finish();
+    }
+
+    // As setState(without) would leave the state, but the device's own values kept and its buffers too.
+    std::vector<LeavingParticle> findLeaving(Particles&) override { return lost_.find(*particles_, constants()); }
+    void takeOutLeaving(const Particles& without) override {
+        lost_.takeOut(*particles_, without.type);
+        count_ = particles_->count;
+        groups_ = checkGroupsFor(count_);
+        cells_->shrinkTo(count_);
+        equation_->shrinkTo(count_);
+        solver_->shrinkTo(count_);
+        forgetMotion();  // as setState
         if (count_ == 0) return;
         findNeighbours();
         numberDensityAndSurface();
@@ -142,6 +158,10 @@ class OpenClBackend : public Backend {
 
     static Real real(double v) { return static_cast<Real>(v); }
     cl_int n() const { return static_cast<cl_int>(count_); }
+    // checkStep's results: one per work-group, or one per work-item on CPU devices (check.cl).
+    std::size_t checkGroupsFor(std::size_t count) const {
+        return program_.partialPerItem ? program_.groupsFor(count) * program_.workGroup : program_.groupsFor(count);
+    }
 
     ProgramFeatures features_;
     std::size_t rowLanes_;
@@ -153,6 +173,7 @@ class OpenClBackend : public Backend {
     std::optional<DevicePressureEquation<Real>> equation_;
     std::optional<DevicePressureSolver<Real, Acc>> solver_;
     DeviceSampler<Real> sampler_;
+    DeviceLostParticles<Real> lost_;
     cl::Buffer du_[3], motionState_, groupSpeed_, groupCoupledSpeed_, groupBad_, groupLost_;
     cl::Buffer isolated_;  // numberDensity's: no other particle within the largest radius
     std::vector<Real> motionHost_, solidsHost_;

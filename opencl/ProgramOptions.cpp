@@ -150,7 +150,7 @@ std::vector<std::string> programFiles(bool accDouble) {
                           "PressureEquation.h", "PressureGradient.h", "SurfacePressure.h", "Shifting.h", "StepCheck.h", "WallGuard.h", "Multigrid.h"})
         files.push_back(std::string("formulas/") + f);
     for (const char* f : {"SolverSlots.h", "grid.cl", "lanes.cl", "cells.cl", "scan.cl", "mps.cl", "ppe.cl", "linalg.cl",
-                          "matrixFree.cl", "multigrid.cl", "check.cl", "gather.cl"})
+                          "matrixFree.cl", "multigrid.cl", "check.cl", "lost.cl", "gather.cl"})
         files.push_back(std::string("programs/") + f);
     return files;
 }

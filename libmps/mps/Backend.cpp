@@ -1,5 +1,7 @@
 #include "Backend.hpp"
 
+#include "mps/StepCheck.hpp"
+
 namespace mps {
 
 // One step of the semi-implicit scheme (Koshizuka & Oka 1996; the seed
@@ -37,6 +39,16 @@ StepReport Backend::advance(double dt, const std::vector<MotionState>& motions) 
         report.lostParticle = check.lostParticle;
     });
     return report;
+}
+
+std::vector<LeavingParticle> Backend::findLeaving(Particles& host) {
+    getState(host);
+    std::vector<LeavingParticle> leaving;
+    for (std::size_t i = 0; i < host.size(); ++i)
+        if (particleVerdict(constants_, host.type[i], host.x[i], host.y[i], host.z[i], host.u[i], host.v[i],
+                            host.w[i]) == MPS_PARTICLE_LOST)
+            leaving.push_back({i, host.x[i], host.y[i], host.z[i], host.u[i], host.v[i], host.w[i]});
+    return leaving;
 }
 
 }  // namespace mps

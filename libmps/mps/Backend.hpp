@@ -18,6 +18,13 @@
 
 namespace mps {
 
+// A fluid particle found outside the domain (Backend::findLeaving): its index into the state, where it is and how
+// fast it goes.
+struct LeavingParticle {
+    std::size_t index;
+    double x, y, z, u, v, w;
+};
+
 class Backend : public ParticleSampler {
   public:
     explicit Backend(const StepConstants& constants) : constants_(constants) {}
@@ -40,6 +47,15 @@ class Backend : public ParticleSampler {
 
     // Advances from t to t + dt; `motions` holds each motion's state at t + dt.
     StepReport advance(double dt, const std::vector<MotionState>& motions);
+
+    // The fluid particles outside the domain in the state (as checkParticles finds them), in the order of their
+    // index. `host` is the run's copy of the state, which a backend may bring up to date to find them (the
+    // default does: getState, then the check in double).
+    virtual std::vector<LeavingParticle> findLeaving(Particles& host);
+    // Takes those findLeaving found out of the state: `without` is the run's copy less them. The state is then
+    // what setState(without) gives; a backend that keeps the state itself (a device) takes them out of its own
+    // and reads nothing of `without` but its types (the default sets it).
+    virtual void takeOutLeaving(const Particles& without) { setState(without); }
 
     // A copy of the state kept on the backend, so a diverging run can write
     // the last state that passed its checks.

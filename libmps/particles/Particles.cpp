@@ -28,23 +28,29 @@ std::size_t Particles::count(ParticleType t) const {
 
 namespace {
 
-// The values before `first` (the first dropped) stay where they are: a lost particle or two of a million
-// moves only the values after it.
+// The values between two dropped ones move down in one copy each; those before the first stay where they are,
+// so a lost particle or two of a million moves only the values after them, as a few memmoves (an element-wise
+// loop over the flags took ~45 ms an event at 1.4 M particles on a GPU machine's host).
 template <class T>
-void keepUndropped(std::vector<T>& values, const std::vector<bool>& drop, std::size_t first) {
-    if (values.size() != drop.size()) return;  // an array the state does not fill (n before a step)
-    std::size_t kept = first;
-    for (std::size_t i = first; i < values.size(); ++i)
-        if (!drop[i]) values[kept++] = values[i];
-    values.resize(kept);
+void keepUndropped(std::vector<T>& values, const std::vector<std::size_t>& dropped, std::size_t size) {
+    if (values.size() != size || dropped.empty()) return;  // an array the state does not fill (n before a step)
+    auto to = values.begin() + static_cast<std::ptrdiff_t>(dropped.front());
+    for (std::size_t k = 0; k < dropped.size(); ++k) {
+        const std::size_t from = dropped[k] + 1, end = k + 1 < dropped.size() ? dropped[k + 1] : size;
+        to = std::copy(values.begin() + static_cast<std::ptrdiff_t>(from),
+                       values.begin() + static_cast<std::ptrdiff_t>(end), to);
+    }
+    values.erase(to, values.end());
 }
 
 }  // namespace
 
 void Particles::remove(const std::vector<bool>& drop) {
-    const std::size_t first = static_cast<std::size_t>(std::find(drop.begin(), drop.end(), true) - drop.begin());
-    for (auto* a : {&x, &y, &z, &u, &v, &w, &p, &n, &homeX, &homeY, &homeZ}) keepUndropped(*a, drop, first);
-    for (auto* a : {&surface, &type, &id, &motion}) keepUndropped(*a, drop, first);
+    std::vector<std::size_t> dropped;
+    for (std::size_t i = 0; i < drop.size(); ++i)
+        if (drop[i]) dropped.push_back(i);
+    for (auto* a : {&x, &y, &z, &u, &v, &w, &p, &n, &homeX, &homeY, &homeZ}) keepUndropped(*a, dropped, drop.size());
+    for (auto* a : {&surface, &type, &id, &motion}) keepUndropped(*a, dropped, drop.size());
 }
 
 const char* particleTypeName(int type) {

@@ -7,7 +7,6 @@
 #include <stdexcept>
 
 #include "io/TimeName.hpp"
-#include "mps/StepCheck.hpp"
 
 namespace mps {
 
@@ -31,31 +30,23 @@ void LostParticles::openFile() {
           << "# Time id x y z Ux Uy Uz\n";
 }
 
-std::vector<bool> LostParticles::leaving(const Particles& s, const StepConstants& k) {
-    std::vector<bool> out(s.size(), false);
-    for (std::size_t i = 0; i < s.size(); ++i)
-        out[i] = particleVerdict(k, s.type[i], s.x[i], s.y[i], s.z[i], s.u[i], s.v[i], s.w[i]) == MPS_PARTICLE_LOST;
-    return out;
-}
-
-void LostParticles::takeOut(Particles& s, const std::vector<bool>& leaving, double time, long step,
+void LostParticles::takeOut(Particles& s, const std::vector<LeavingParticle>& leaving, double time, long step,
                             std::ostream& log) {
-    // The device's check is in its precision: a particle it found out may be in in double, and none left.
-    if (std::find(leaving.begin(), leaving.end(), true) == leaving.end()) return;
     if (!file_.is_open()) openFile();
-    std::size_t count = 0, first = 0;
-    for (std::size_t i = 0; i < s.size(); ++i) {
-        if (!leaving[i]) continue;
-        if (count++ == 0) first = i;
-        file_ << time << ' ' << s.id[i] << ' ' << s.x[i] << ' ' << s.y[i] << ' ' << s.z[i] << ' ' << s.u[i] << ' '
-              << s.v[i] << ' ' << s.w[i] << '\n';
+    std::vector<bool> out(s.size(), false);
+    for (const LeavingParticle& p : leaving) {
+        out[p.index] = true;
+        file_ << time << ' ' << s.id[p.index] << ' ' << p.x << ' ' << p.y << ' ' << p.z << ' ' << p.u << ' ' << p.v
+              << ' ' << p.w << '\n';
     }
     file_.flush();  // a run that stops keeps every row
+    const LeavingParticle& first = leaving.front();
+    const std::size_t count = leaving.size();
     log << "Lost particles: " << count << " fluid particle" << (count > 1 ? "s" : "") << " left the domain at time "
-        << time << " (step " << step << "), " << (count > 1 ? "the first " : "") << "id " << s.id[first] << " at ("
-        << s.x[first] << ' ' << s.y[first] << ' ' << s.z[first] << ") with velocity (" << s.u[first] << ' '
-        << s.v[first] << ' ' << s.w[first] << "); taken out of the run (";
-    s.remove(leaving);
+        << time << " (step " << step << "), " << (count > 1 ? "the first " : "") << "id " << s.id[first.index]
+        << " at (" << first.x << ' ' << first.y << ' ' << first.z << ") with velocity (" << first.u << ' '
+        << first.v << ' ' << first.w << "); taken out of the run (";
+    s.remove(out);
     log << describe(lostSoFar(s)) << " lost so far, all in "
         << lostFile(case_, startTime_).lexically_relative(case_.dir).string() << ")\n";
 }

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "case/Case.hpp"
-#include "mps/StepConstants.hpp"
+#include "mps/Backend.hpp"
 #include "particles/Particles.hpp"
 
 namespace mps {
@@ -26,10 +26,10 @@ class LostParticles {
     // holds fewer when some were lost before it).
     LostParticles(const Case& c, double startTime, std::size_t generatedFluid);
 
-    // Which particles of `state` are finite fluid outside the domain.
-    static std::vector<bool> leaving(const Particles& state, const StepConstants& k);
-    // Takes those of `leaving` out of `state`, writes and logs them (nothing where there are none).
-    void takeOut(Particles& state, const std::vector<bool>& leaving, double time, long step, std::ostream& log);
+    // Writes and logs the particles of `leaving` (Backend::findLeaving, by index into `state`, at least one) and
+    // takes them out of `state`: their ids are `state`'s, their places and velocities the rows'.
+    void takeOut(Particles& state, const std::vector<LeavingParticle>& leaving, double time, long step,
+                 std::ostream& log);
 
     // Fluid particles lost since t = 0 in `state`, and whether `lost` in all is more than maxLostFraction
     // of the fluid allows.

@@ -301,35 +301,31 @@ int Run::stopWithGoodState() {
 
 bool Run::takeOutLostParticles(const StepReport& report, double time) {
     PhaseTimers::Scope scope(timers_, "lost particles");
-    // Into the host copy itself, not a copy of it (at a million particles a copy cost 64-98 ms an event; RESULTS.md,
-    // "taking a lost particle out"): getState brings back all the device changes, and the rest (id, type, motion,
-    // home) is the same there.
-    {
-        PhaseTimers::Scope part(lostTimers_, "download");
-        backend_->getState(particles_);
-    }
-    std::optional<PhaseTimers::Scope> host(std::in_place, lostTimers_, "on the host");
-    const std::vector<bool> leaving = LostParticles::leaving(particles_, backend_->constants());
-    const std::size_t leavingCount = static_cast<std::size_t>(std::count(leaving.begin(), leaving.end(), true));
-    // The device's check is in its precision: a particle it found out may be in in double, and then none left.
-    if (leavingCount == 0) return true;
-    const std::size_t total = lost_->lostSoFar(particles_) + leavingCount;
+    // On a device they are found and taken out there, and only their rows come back (at a million particles a
+    // state downloaded and set again cost 0.30 s an event; RESULTS.md, "taking a lost particle out").
+    std::optional<PhaseTimers::Scope> part(std::in_place, lostTimers_, "found");
+    const std::vector<LeavingParticle> leaving = backend_->findLeaving(particles_);
+    // The check that flagged one is in the backend's precision, findLeaving's in the backend's too.
+    if (leaving.empty()) return true;
+    const std::size_t total = lost_->lostSoFar(particles_) + leaving.size();
     if (lost_->tooMany(total)) {
-        const Particles& s = particles_;
-        const int i = report.lostParticle;
+        const auto flagged = std::find_if(leaving.begin(), leaving.end(), [&](const LeavingParticle& p) {
+            return p.index == static_cast<std::size_t>(report.lostParticle);
+        });
+        const LeavingParticle& p = flagged != leaving.end() ? *flagged : leaving.front();
         std::ostringstream line;
         line << "Error: the run diverged at time " << time << " (step " << clock_->step() + 1 << "): "
              << lost_->describe(total) << " have left the domain, more than maxLostFraction "
-             << case_.control.maxLostFraction << " (system/controlDict) allows; fluid particle id " << s.id[i]
-             << " at (" << s.x[i] << ' ' << s.y[i] << ' ' << s.z[i] << ") with velocity (" << s.u[i] << ' '
-             << s.v[i] << ' ' << s.w[i] << ") is outside the domain";
+             << case_.control.maxLostFraction << " (system/controlDict) allows; fluid particle id "
+             << particles_.id[p.index] << " at (" << p.x << ' ' << p.y << ' ' << p.z << ") with velocity (" << p.u
+             << ' ' << p.v << ' ' << p.w << ") is outside the domain";
         reportStop(line.str());
         return false;
     }
+    part.emplace(lostTimers_, "on the host");
     lost_->takeOut(particles_, leaving, time, clock_->step() + 1, log_);
-    host.reset();
-    PhaseTimers::Scope part(lostTimers_, "state set on the device");
-    backend_->setState(particles_);  // the step's state with fewer particles, as a restart from it
+    part.emplace(lostTimers_, "taken out on the backend");
+    backend_->takeOutLeaving(particles_);
     return true;
 }
 

@@ -751,6 +751,71 @@ TEST(OpenClBackend, TakesOutTheSameLostParticlesAsTheReference) {
     }
 }
 
+// Issue 14: the device takes lost particles out of its own buffers (DeviceLostParticles) instead of a state
+// downloaded and set again, and that is the same run bit for bit: the same rows found, then the same state
+// for the steps after, in 2D and in a shaken 3D tank with multigrid (its motion arrays and its solver's rows
+// shrunk too), in single (the device's rows are its own values) and in double.
+TEST(OpenClBackend, TakingLostParticlesOutOnTheDeviceIsTheStateSetWithoutThem) {
+    std::vector<CaseSetup> cases{CaseSetup(tutorial("hydrostaticTank2D")),
+                                 multigrid(CaseSetup(test::writeCase("opencl-3d-lost", movingTank3D())), "CG")};
+    for (CaseSetup& c : cases) {
+        CaseSetup* s = &c;
+        const int up = s->k.dimensions - 1;  // the vertical axis
+        std::vector<std::size_t> thrown;  // fluid particles a step takes through the top
+        for (std::size_t i = 0; i < s->particles.size() && thrown.size() < 4; i += 7)
+            if (s->particles.type[i] == MPS_FLUID) thrown.push_back(i);
+        for (std::size_t i : thrown) {
+            (up == 1 ? s->particles.y : s->particles.z)[i] = s->k.domainMax[up] - 1e-9;
+            (up == 1 ? s->particles.v : s->particles.w)[i] = 1;
+        }
+        for (const std::string precision : {"single", "double"}) {
+            SCOPED_TRACE(s->c.name + ", " + precision);
+            const double dt = 2e-4;
+            auto inPlace = openCl(*s, precision), setAgain = openCl(*s, precision);
+            inPlace->setState(s->particles);
+            setAgain->setState(s->particles);
+            ASSERT_GE(inPlace->advance(dt, s->motionAt(dt)).lostParticle, 0);
+            setAgain->advance(dt, s->motionAt(dt));
+            Particles a = s->particles, b = s->particles;
+            const std::vector<LeavingParticle> found = inPlace->findLeaving(a);
+            const std::vector<LeavingParticle> want = setAgain->Backend::findLeaving(b);  // download, check
+            ASSERT_EQ(found.size(), thrown.size());
+            ASSERT_EQ(want.size(), thrown.size());
+            for (std::size_t r = 0; r < want.size(); ++r) {
+                EXPECT_EQ(found[r].index, thrown[r]);
+                EXPECT_EQ(want[r].index, thrown[r]);
+                EXPECT_EQ(found[r].z, want[r].z);
+                EXPECT_EQ(found[r].w, want[r].w);
+            }
+            for (Particles* host : {&a, &b}) {
+                std::vector<bool> out(host->size(), false);
+                for (std::size_t i : thrown) out[i] = true;
+                host->remove(out);
+            }
+            inPlace->takeOutLeaving(a);
+            setAgain->setState(b);  // as Backend::takeOutLeaving
+            inPlace->keepGoodState();
+            setAgain->keepGoodState();
+            for (int step = 2; step <= 6; ++step) {
+                const StepReport x = inPlace->advance(dt, s->motionAt(step * dt));
+                const StepReport y = setAgain->advance(dt, s->motionAt(step * dt));
+                EXPECT_EQ(x.pressure.iterations, y.pressure.iterations);
+                EXPECT_EQ(x.lostParticle, -1);
+            }
+            Particles gotA = a, gotB = b;
+            inPlace->getState(gotA);
+            setAgain->getState(gotB);
+            ASSERT_EQ(gotA.size(), s->particles.size() - thrown.size());
+            std::size_t differ = 0;
+            for (std::size_t i = 0; i < gotA.size(); ++i)
+                differ += gotA.x[i] != gotB.x[i] || gotA.y[i] != gotB.y[i] || gotA.z[i] != gotB.z[i] ||
+                          gotA.u[i] != gotB.u[i] || gotA.w[i] != gotB.w[i] || gotA.p[i] != gotB.p[i] ||
+                          gotA.n[i] != gotB.n[i] || gotA.surface[i] != gotB.surface[i] || gotA.id[i] != gotB.id[i];
+            EXPECT_EQ(differ, 0u);
+        }
+    }
+}
+
 // A restart goes on bit for bit on the device too, in a shaken tank whose
 // pairs collide in every step (collision distance 0.9 l0). It failed when a
 // run stopped at its end time took its last two steps as two halves of a
