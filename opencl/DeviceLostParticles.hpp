@@ -56,6 +56,9 @@ class DeviceLostParticles {
         return rows;
     }
 
+    // A state set again (setState): what find() marked was of the state before.
+    void forget() { leavingCount_ = 0; }
+
     // Takes those that find() found out of `s`; `types` is the host's types by host index without them.
     void takeOut(DeviceParticles<Real>& s, std::vector<std::int32_t> types) {
         if (leavingCount_ == 0) return;
@@ -72,7 +75,7 @@ class DeviceLostParticles {
   private:
     // Buffers for `n` particles; once made they serve every smaller count (particles are only taken out).
     void reserve(std::size_t n) {
-        if (capacity_ >= n) return;
+        if (capacity_ >= n && leaving_.get() != nullptr) return;
         capacity_ = n;
         for (cl::Buffer* b : {&leaving_, &before_, &byIndex_, &removedBefore_})
             *b = program_.buffer<cl_int>(n + 1);

@@ -52,10 +52,12 @@ class DevicePressureEquation {
     }
 
     // After particles were taken out: the first `count` rows of the same buffers (the count past the last row
-    // zero again, as the scan of the row counts takes it).
+    // zero again, as the scan of the row counts takes it), and no system until the next assembly (the last one's
+    // rows are of the particles before, as after setState).
     void shrinkTo(std::size_t count) {
         if (count >= count_) return;
         count_ = count;
+        entries = 0;
         program_.queue.enqueueFillBuffer(rowCount_, cl_int(0), count * sizeof(cl_int), sizeof(cl_int));
     }
 

@@ -67,6 +67,7 @@ class OpenClBackend : public Backend {
         const StepConstants& k = constants();
         count_ = s.size();
         forgetMotion();  // unknown until a step is checked
+        lost_.forget();
         particles_.emplace(program_, s, features_.motion);
         cells_.emplace(program_, count_, k.domainMin, k.domainMax, k.model.largestRadius(),
                        cellReachFor(rowLanes_), k.dimensions);

@@ -794,6 +794,7 @@ TEST(OpenClBackend, TakingLostParticlesOutOnTheDeviceIsTheStateSetWithoutThem) {
             }
             inPlace->takeOutLeaving(a);
             setAgain->setState(b);  // as Backend::takeOutLeaving
+            EXPECT_EQ(inPlace->lastPressureSystem().rows(), 0u);  // the last system was of the particles before
             inPlace->keepGoodState();
             setAgain->keepGoodState();
             for (int step = 2; step <= 6; ++step) {
@@ -802,16 +803,25 @@ TEST(OpenClBackend, TakingLostParticlesOutOnTheDeviceIsTheStateSetWithoutThem) {
                 EXPECT_EQ(x.pressure.iterations, y.pressure.iterations);
                 EXPECT_EQ(x.lostParticle, -1);
             }
-            Particles gotA = a, gotB = b;
-            inPlace->getState(gotA);
-            setAgain->getState(gotB);
-            ASSERT_EQ(gotA.size(), s->particles.size() - thrown.size());
-            std::size_t differ = 0;
-            for (std::size_t i = 0; i < gotA.size(); ++i)
-                differ += gotA.x[i] != gotB.x[i] || gotA.y[i] != gotB.y[i] || gotA.z[i] != gotB.z[i] ||
-                          gotA.u[i] != gotB.u[i] || gotA.w[i] != gotB.w[i] || gotA.p[i] != gotB.p[i] ||
-                          gotA.n[i] != gotB.n[i] || gotA.surface[i] != gotB.surface[i] || gotA.id[i] != gotB.id[i];
-            EXPECT_EQ(differ, 0u);
+            EXPECT_EQ(inPlace->lastPressureSystem().column, setAgain->lastPressureSystem().column);
+            // The state five steps on, then the good state kept after the take-out, restored.
+            for (int round = 0; round < 2; ++round) {
+                if (round == 1) {
+                    inPlace->restoreGoodState();
+                    setAgain->restoreGoodState();
+                }
+                Particles gotA = a, gotB = b;
+                inPlace->getState(gotA);
+                setAgain->getState(gotB);
+                ASSERT_EQ(gotA.size(), s->particles.size() - thrown.size());
+                std::size_t differ = 0;
+                for (std::size_t i = 0; i < gotA.size(); ++i)
+                    differ += gotA.x[i] != gotB.x[i] || gotA.y[i] != gotB.y[i] || gotA.z[i] != gotB.z[i] ||
+                              gotA.u[i] != gotB.u[i] || gotA.v[i] != gotB.v[i] || gotA.w[i] != gotB.w[i] ||
+                              gotA.p[i] != gotB.p[i] || gotA.n[i] != gotB.n[i] ||
+                              gotA.surface[i] != gotB.surface[i] || gotA.id[i] != gotB.id[i];
+                EXPECT_EQ(differ, 0u) << (round ? "restored" : "five steps on");
+            }
         }
     }
 }
