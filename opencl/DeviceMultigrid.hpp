@@ -81,8 +81,7 @@ class DeviceMultigrid {
         rowStencil_ = program.buffer<Acc>(n * stencil_);
         rowResidual_ = program.buffer<Acc>(n);
         if (settings.cycle == "coarseFirst") rowSweep_ = program.buffer<Acc>(n);
-        partial_ = program.buffer<Acc>(2 * (program.partialPerItem ? program.groupsFor(n) * program.workGroup
-                                                                    : program.groupsFor(n)));
+        partial_ = program.buffer<Acc>(2 * program.partialsFor(n));
         key_ = program.buffer<cl_int>(n);
         packed_ = program.buffer<cl_int>(n);
         order_ = program.buffer<cl_int>(n);

@@ -61,15 +61,6 @@ class DevicePressureEquation {
         program_.queue.enqueueFillBuffer(rowCount_, cl_int(0), count * sizeof(cl_int), sizeof(cl_int));
     }
 
-    // The matrix buffers of an equation this one replaces (a state set again with fewer particles, as when lost
-    // ones are taken out): the entries then fit in them, and ~10^8 of them are not allocated again.
-    void reuseMatrixBuffers(const DevicePressureEquation& before) {
-        if (before.capacity_ <= capacity_) return;
-        capacity_ = before.capacity_;
-        csr.column = before.csr.column;
-        csr.value = before.csr.value;
-    }
-
     // The rows from the source and the row counts of source(); reads back the number of entries.
     void assemble(const StepConstants& k, const DeviceParticles<Real>& s, const GridArgs<Real>& grid) {
         const MpsModel& m = k.model;

@@ -39,7 +39,7 @@ class DevicePressureSolver {
         : program_(program),
           settings_(settings),
           n_(n),
-          groups_(groupsFor(program, n)),
+          groups_(program.partialsFor(n)),
           fused_(program.partialPerItem),
           oneLaunchRows_(countFromEnvironment("CLMPS_ONE_LAUNCH_ROWS", 0)) {
         for (cl::Buffer* b :
@@ -52,7 +52,7 @@ class DevicePressureSolver {
     // After particles were taken out: the first `n` rows of the same vectors.
     void shrinkTo(std::size_t n) {
         n_ = std::min(n_, n);
-        groups_ = groupsFor(program_, n_);
+        groups_ = program_.partialsFor(n_);
         if (multigrid_) multigrid_->shrinkTo(n_);
     }
 
@@ -202,11 +202,6 @@ class DevicePressureSolver {
         reduce(OP_BICG_RHO);
         program_.run("bicgDirection", n_, n, scalars_, r_, q_, inverseDiagonal_, zScale(), p_, yNext);
         if (multigrid_) multigrid_->apply(A, p_, yNext, true);
-    }
-
-    // The partial sums of a reduction over n: one per work-group, or one per work-item on CPU devices.
-    static std::size_t groupsFor(const DeviceProgram& program, std::size_t n) {
-        return program.partialPerItem ? program.groupsFor(n) * program.workGroup : program.groupsFor(n);
     }
 
     // The factor of D^-1 in the updates' z: 1 for Jacobi's M^-1, omega for the multigrid cycle's first sweep.

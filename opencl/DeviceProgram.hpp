@@ -79,6 +79,11 @@ class DeviceProgram {
     std::size_t groupsFor(std::size_t items) const {
         return std::max<std::size_t>(1, (items + workGroup - 1) / workGroup);
     }
+    // The partial results of a reduction over `items`: one per work-group, or one per work-item on CPU devices
+    // (PARTIAL_PER_ITEM), where the host or one work-item adds them.
+    std::size_t partialsFor(std::size_t items) const {
+        return partialPerItem ? groupsFor(items) * workGroup : groupsFor(items);
+    }
 
     cl::Device device;
     cl::Context context;

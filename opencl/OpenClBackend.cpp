@@ -73,12 +73,8 @@ class OpenClBackend : public Backend {
                        cellReachFor(rowLanes_), k.dimensions);
         for (cl::Buffer& b : du_) b = program_.buffer<Real>(count_);
         isolated_ = program_.buffer<cl_int>(count_);
-        {  // the equation replaced goes at the end of this block, not after the solver is made
-            std::optional<DevicePressureEquation<Real>> before = std::move(equation_);
-            equation_.emplace(program_, count_);
-            if (before) equation_->reuseMatrixBuffers(*before);
-        }
-        groups_ = checkGroupsFor(count_);
+        equation_.emplace(program_, count_);
+        groups_ = program_.partialsFor(count_);  // checkStep's results (check.cl)
         groupSpeed_ = program_.buffer<Real>(groups_);
         groupCoupledSpeed_ = program_.buffer<Real>(groups_);
         groupBad_ = program_.buffer<cl_int>(groups_);
@@ -95,7 +91,7 @@ class OpenClBackend : public Backend {
     void takeOutLeaving(const Particles& without) override {
         lost_.takeOut(*particles_, without.type);
         count_ = particles_->count;
-        groups_ = checkGroupsFor(count_);
+        groups_ = program_.partialsFor(count_);  // checkStep's results (check.cl)
         cells_->shrinkTo(count_);
         equation_->shrinkTo(count_);
         solver_->shrinkTo(count_);
@@ -159,10 +155,6 @@ class OpenClBackend : public Backend {
 
     static Real real(double v) { return static_cast<Real>(v); }
     cl_int n() const { return static_cast<cl_int>(count_); }
-    // checkStep's results: one per work-group, or one per work-item on CPU devices (check.cl).
-    std::size_t checkGroupsFor(std::size_t count) const {
-        return program_.partialPerItem ? program_.groupsFor(count) * program_.workGroup : program_.groupsFor(count);
-    }
 
     ProgramFeatures features_;
     std::size_t rowLanes_;
