@@ -1,6 +1,7 @@
 #include "Particles.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace mps {
 
@@ -45,12 +46,12 @@ void keepUndropped(std::vector<T>& values, const std::vector<std::size_t>& dropp
 
 }  // namespace
 
-void Particles::remove(const std::vector<bool>& drop) {
-    std::vector<std::size_t> dropped;
-    for (std::size_t i = 0; i < drop.size(); ++i)
-        if (drop[i]) dropped.push_back(i);
-    for (auto* a : {&x, &y, &z, &u, &v, &w, &p, &n, &homeX, &homeY, &homeZ}) keepUndropped(*a, dropped, drop.size());
-    for (auto* a : {&surface, &type, &id, &motion}) keepUndropped(*a, dropped, drop.size());
+void Particles::remove(const std::vector<std::size_t>& dropped) {
+    const std::size_t count = size();
+    if (!dropped.empty() && dropped.back() >= count)
+        throw std::logic_error("Particles::remove: an index past the particles");
+    for (auto* a : {&x, &y, &z, &u, &v, &w, &p, &n, &homeX, &homeY, &homeZ}) keepUndropped(*a, dropped, count);
+    for (auto* a : {&surface, &type, &id, &motion}) keepUndropped(*a, dropped, count);
 }
 
 const char* particleTypeName(int type) {

@@ -30,8 +30,8 @@ struct Particles {
     std::size_t size() const { return x.size(); }
     void add(double px, double py, double pz, ParticleType t, int motionIndex);
     std::size_t count(ParticleType t) const;
-    // Takes out the particles whose `drop` is true; the others keep their order.
-    void remove(const std::vector<bool>& drop);
+    // Takes out the particles of `dropped` (indices, ascending); the others keep their order.
+    void remove(const std::vector<std::size_t>& dropped);
 };
 
 }  // namespace mps

@@ -33,9 +33,9 @@ void LostParticles::openFile() {
 void LostParticles::takeOut(Particles& s, const std::vector<LeavingParticle>& leaving, double time, long step,
                             std::ostream& log) {
     if (!file_.is_open()) openFile();
-    std::vector<bool> out(s.size(), false);
+    std::vector<std::size_t> out;  // ascending, as findLeaving gives them
     for (const LeavingParticle& p : leaving) {
-        out[p.index] = true;
+        out.push_back(p.index);
         file_ << time << ' ' << s.id[p.index] << ' ' << p.x << ' ' << p.y << ' ' << p.z << ' ' << p.u << ' ' << p.v
               << ' ' << p.w << '\n';
     }

@@ -787,11 +787,7 @@ TEST(OpenClBackend, TakingLostParticlesOutOnTheDeviceIsTheStateSetWithoutThem) {
                 EXPECT_EQ(found[r].z, want[r].z);
                 EXPECT_EQ(found[r].w, want[r].w);
             }
-            for (Particles* host : {&a, &b}) {
-                std::vector<bool> out(host->size(), false);
-                for (std::size_t i : thrown) out[i] = true;
-                host->remove(out);
-            }
+            for (Particles* host : {&a, &b}) host->remove(thrown);  // ascending
             inPlace->takeOutLeaving(a);
             setAgain->setState(b);  // as Backend::takeOutLeaving
             EXPECT_EQ(inPlace->lastPressureSystem().rows(), 0u);  // the last system was of the particles before

@@ -26,7 +26,7 @@ TEST(Particles, RemoveKeepsTheOthersInOrderInEveryArray) {
         Particles s = sixParticles();
         std::vector<bool> drop(6, false);
         for (int i : dropped) drop[i] = true;
-        s.remove(drop);
+        s.remove(std::vector<std::size_t>(dropped.begin(), dropped.end()));
         std::vector<int> kept;
         for (int i = 0; i < 6; ++i)
             if (!drop[i]) kept.push_back(i);
@@ -48,9 +48,7 @@ TEST(Particles, RemoveKeepsTheOthersInOrderInEveryArray) {
 TEST(Particles, RemoveLeavesAnArrayTheStateDoesNotFill) {
     Particles s = sixParticles();
     s.n.clear();  // n before a step
-    std::vector<bool> drop(6, false);
-    drop[2] = true;
-    s.remove(drop);
+    s.remove({2});
     EXPECT_EQ(s.size(), 5u);
     EXPECT_TRUE(s.n.empty());
 }
