@@ -80,15 +80,16 @@ std::size_t oneGroupFor(const cl::Device& device) {
     return items;
 }
 
-// The cells' particles by the column's axis on GPUs (COLUMN_ORDER of grid.cl), so that the walks take ~2/3 of
-// the candidates. On an H200 the one-work-item walks gained 20-38 % and fillRows lost 61 % to its searches
-// (RESULTS.md), so by default (2) fillRows walks whole columns (FILL_ROWS_WHOLE_COLUMNS): the seed tank's step
-// 25.1 -> 24.1 ms on an H100. CLMPS_COLUMN_ORDER=0 (the cell's order) and =1 (fillRows searching too) are for
-// the benchmarks. The setting: 2 (unset or "2"), 0 ("0"), else 1.
+// The cells' particles by the column's axis on GPUs (COLUMN_ORDER of grid.cl), so that each walk takes only the
+// part of a column's run within its radius: on an H200 the one-work-item walks gained 20-38 % (RESULTS.md). By
+// default (1) fillRows also cuts its columns to the Laplacian's radius, a run a column found once a row (ppe.cl's
+// FILL_ROWS_RUNS_): the seed tank's fillRows 2.89 -> 2.01 ms and its step 14.96 -> 13.99 ms on an H200 (each of its
+// lanes searching the runs itself had lost 61 %). CLMPS_COLUMN_ORDER=0 (the cell's order) and =2 (fillRows walks its
+// columns whole: FILL_ROWS_WHOLE_COLUMNS) are for the benchmarks. The setting: 1 (unset or "1"), 0 ("0"), else 2.
 int columnOrderOnGpus() {
     const char* value = std::getenv("CLMPS_COLUMN_ORDER");
-    if (value == nullptr || std::string(value) == "2") return 2;
-    return std::string(value) == "0" ? 0 : 1;
+    if (value == nullptr || std::string(value) == "1") return 1;
+    return std::string(value) == "0" ? 0 : 2;
 }
 
 std::size_t countFromEnvironment(const char* name, std::size_t fallback) {

@@ -149,7 +149,7 @@ __kernel void listNeighbours(const int count, __global const REAL* x, __global c
     if (i >= count) return;
     const REAL xi = x[i], yi = y[i], zi = z[i];
     int k = 0;
-    FOR_EACH_NEIGHBOUR(xi, yi, zi, j)
+    FOR_EACH_NEIGHBOUR(xi, yi, zi, radius, j)
         if (j == i) continue;
         const REAL dx = x[j] - xi, dy = y[j] - yi, dz = Z_OFFSET(z, j, zi);
         if (dx * dx + dy * dy + dz * dz <= radius * radius) {

@@ -28,8 +28,11 @@ MPS_INLINE int cellKey(const REAL x, const REAL y, const REAL z, const REAL grid
 }
 
 /* for every particle j in the cells within CELL_REACH of the cell of
- * (px, py, pz), in ascending cell order, then index:
- *   FOR_EACH_NEIGHBOUR(px, py, pz, j) { ... } END_EACH_NEIGHBOUR
+ * (px, py, pz), in ascending cell order, then index, that may lie within
+ * `radius` (the walk's, at most the cells' width) of it:
+ *   FOR_EACH_NEIGHBOUR(px, py, pz, radius, j) { ... } END_EACH_NEIGHBOUR
+ * The walk still tests each j's distance: the radius only lets the column
+ * order (below) leave out runs that lie farther.
  * Cells are the neighbour radius over CELL_REACH wide (ProgramOptions.hpp:
  * 2 on CPU devices, 1 on GPUs): with a reach of 2 the cells looked at cover
  * (5/6)^2 of the area of a reach of 1 in 2D, (5/6)^3 of the volume in 3D,
@@ -54,10 +57,10 @@ MPS_INLINE void cellsAround(const REAL c, const REAL radius, const REAL origin, 
 
 /* COLUMN_ORDER (GPUs, the default; CLMPS_COLUMN_ORDER=0 leaves it out, ProgramOptions.cpp): each cell's particles lie
  * in the order of the column's axis (z in 3D, y in 2D; rankWithinCells, cells.cl), so that a column's run of
- * cells is in that order end to end and a walk takes only the part of it within the largest radius (the
- * cells' width, a thousandth wider, as cellsAround takes it) of its particle: two searches of the run for
- * about 2/3 of its candidates. The same particles within any walk's radius, in another order than CPU
- * devices visit them. */
+ * cells is in that order end to end and a walk takes only the part of it within its radius (a thousandth
+ * wider, as cellsAround takes it) of its particle: two searches of the run for about 2/3 of its candidates at
+ * the largest radius, fewer at a smaller one (the seed tank's gradient over 2.1 l0 in cells of 3.5 l0: 0.4).
+ * The same particles within the walk's radius, in another order than CPU devices visit them. */
 #ifdef COLUMN_ORDER
 #if DIM == 3
 #define COLUMN_AXIS_ z
@@ -75,19 +78,22 @@ MPS_INLINE int firstInRun(__global const REAL* c, int begin, int end, const REAL
     }
     return begin;
 }
-/* [*begin, *end), a run of a column, cut to the particles within the cells' width of `at` along the column. */
-MPS_INLINE void trimRun(__global const REAL* c, const REAL at, const REAL cellSize, int* begin, int* end) {
-    const REAL reach = cellSize * (REAL)1.001;
-    *begin = firstInRun(c, *begin, *end, at - reach, 0);
-    *end = firstInRun(c, *begin, *end, at + reach, 1);
+/* [*begin, *end), a run of a column, cut to the particles within `reach` (a thousandth wider) of `at` along the
+ * column. */
+MPS_INLINE void trimRun(__global const REAL* c, const REAL at, const REAL reach, int* begin, int* end) {
+    const REAL wider = reach * (REAL)1.001;
+    *begin = firstInRun(c, *begin, *end, at - wider, 0);
+    *end = firstInRun(c, *begin, *end, at + wider, 1);
 }
 #define COLUMN_RUN_(first, last, begin, end)                     \
     int begin = cellStart[first], end = cellStart[(last) + 1];   \
-    trimRun(COLUMN_AXIS_, columnAt_, cellSize, &begin, &end);
-#define COLUMN_AT_DECLARED_(px, py, pz) const REAL columnAt_ = COLUMN_AT_(px, py, pz);
+    trimRun(COLUMN_AXIS_, columnAt_, columnReach_, &begin, &end);
+/* A walk's place along the column and how far along it the walk looks: its radius, at most the cells' width. */
+#define COLUMN_AT_DECLARED_(px, py, pz, radius) \
+    const REAL columnAt_ = COLUMN_AT_(px, py, pz), columnReach_ = min((REAL)(radius), cellSize);
 #else
 #define COLUMN_RUN_(first, last, begin, end) const int begin = cellStart[first], end = cellStart[(last) + 1];
-#define COLUMN_AT_DECLARED_(px, py, pz)
+#define COLUMN_AT_DECLARED_(px, py, pz, radius)
 #endif
 
 /* clang-format off: the loop macros are laid out by hand */
@@ -112,15 +118,15 @@ MPS_INLINE void trimRun(__global const REAL* c, const REAL at, const REAL cellSi
  * FOR_EACH_COLUMN_IN_ takes (z [0, 0] in 2D): those within CELL_REACH of the
  * cell of (px, py, pz), within the grid (CELLS_IN_REACH_); or only those that
  * can hold a particle within `radius` of it (CELLS_AROUND_, cellsAround). */
-#define CELLS_IN_REACH_(px, py, pz)                                                                      \
-    COLUMN_AT_DECLARED_(px, py, pz)                                                                      \
+#define CELLS_IN_REACH_(px, py, pz, radius)                                                              \
+    COLUMN_AT_DECLARED_(px, py, pz, radius)                                                              \
     const int cx_ = cellCoordinate(px, gridX, cellSize, nx), cy_ = cellCoordinate(py, gridY, cellSize, ny), \
               cz_ = cellCoordinate(pz, gridZ, cellSize, nz);                                              \
     const int x0_ = max(cx_ - CELL_REACH, 0), x1_ = min(cx_ + CELL_REACH, nx - 1),                        \
               y0_ = max(cy_ - CELL_REACH, 0), y1_ = min(cy_ + CELL_REACH, ny - 1),                        \
               z0_ = max(cz_ - CELL_REACH, 0), z1_ = min(cz_ + CELL_REACH, nz - 1);
 #define CELLS_AROUND_(px, py, pz, radius)                                       \
-    COLUMN_AT_DECLARED_(px, py, pz)                                             \
+    COLUMN_AT_DECLARED_(px, py, pz, cellSize)                                   \
     int x0_, x1_, y0_, y1_, z0_ = 0, z1_ = 0;                                   \
     cellsAround(px, radius, gridX, cellSize, nx, &x0_, &x1_);                   \
     cellsAround(py, radius, gridY, cellSize, ny, &y0_, &y1_);                   \
@@ -143,12 +149,47 @@ MPS_INLINE void walkColumn(const int k, const int cx, const int cy, const int cz
     *begin = inside ? cellStart[first] : 0;
     *end = inside ? cellStart[last + 1] : 0;
 }
+#ifdef COLUMN_ORDER
+/* How far p lies outside cell `cell` along one axis, 0 inside it. The grid's first and last cells reach on without
+ * end, since cellCoordinate keeps the particles beyond the grid in them. */
+MPS_INLINE REAL gapToCell(const REAL p, const int cell, const int n, const REAL origin, const REAL cellSize) {
+    const REAL low = origin + cell * cellSize;
+    const REAL below = cell > 0 ? low - p : 0, above = cell < n - 1 ? p - (low + cellSize) : 0;
+    return max(max(below, above), (REAL)0);
+}
+/* walkColumn's k-th run, cut to the particles that can lie within `radius` of (px, py, pz): none where the
+ * column's nearest side across its axis is a distance d >= radius away, else those within sqrt(radius^2 - d^2)
+ * along its axis (two searches of the run). The radius is taken a thousandth wider, as cellsAround takes it.
+ * Every particle within the radius stays, in the run's order. For a walk whose work-items share one row (fillRows's
+ * lanes): a work-item a particle would wait on its warp's widest column anyway. */
+MPS_INLINE void walkColumnWithin(const int k, const REAL px, const REAL py, const REAL pz, const REAL radius,
+                                 const int cx, const int cy, const int cz, const REAL gridX, const REAL gridY,
+                                 const REAL cellSize, const int nx, const int ny, const int nz,
+                                 __global const int* cellStart, __global const REAL* along, int* begin,
+                                 int* end) {
+    walkColumn(k, cx, cy, cz, nx, ny, nz, cellStart, begin, end);
+#if DIM == 3
+    const REAL dx = gapToCell(px, cx - 1 + k / 3, nx, gridX, cellSize);
+    const REAL dy = gapToCell(py, cy - 1 + k % 3, ny, gridY, cellSize), at = pz;
+#else
+    const REAL dx = gapToCell(px, cx - 1 + k, nx, gridX, cellSize), dy = 0, at = py;
+#endif
+    const REAL wider = radius * (REAL)1.001, left = wider * wider - dx * dx - dy * dy;
+    if (!(left > 0)) {
+        *end = *begin;
+        return;
+    }
+    const REAL reach = sqrt(left);
+    *begin = firstInRun(along, *begin, *end, at - reach, 0);
+    *end = firstInRun(along, *begin, *end, at + reach, 1);
+}
+#endif
 /* The particles of the declared cells (CELLS_IN_REACH_, CELLS_AROUND_), a column's cells at a time. */
 #define NEIGHBOURS_IN_CELLS_(j)                                        \
     FOR_EACH_COLUMN_IN_(x0_, x1_, y0_, y1_, z0_, z1_, 0, first_, last_) \
     COLUMN_RUN_(first_, last_, begin_, end_)                           \
     for (int j = begin_; j < end_; ++j) {
-#define FOR_EACH_NEIGHBOUR(px, py, pz, j) { CELLS_IN_REACH_(px, py, pz) NEIGHBOURS_IN_CELLS_(j)
+#define FOR_EACH_NEIGHBOUR(px, py, pz, radius, j) { CELLS_IN_REACH_(px, py, pz, radius) NEIGHBOURS_IN_CELLS_(j)
 /* The same over only the cells that can hold a particle within `radius` (at
  * most the largest) of (px, py, pz): along each axis those from the cell of
  * p - radius to that of p + radius (cellsAround). Every particle within the
@@ -171,8 +212,8 @@ MPS_INLINE void walkColumn(const int k, const int cx, const int cy, const int cz
  * numberDensity lists, for each particle i, those within the largest radius, nearCount[i] of them, the s-th at
  * nearList[NEAR_AT(i, s)], in the order FOR_EACH_NEIGHBOUR finds them. The walks after it at the same positions
  * take them:
- *   FOR_EACH_NEAR(i, px, py, pz, j) { ... } END_EACH_NEAR
- * visits the same j in the same order as FOR_EACH_NEIGHBOUR(px, py, pz, j) does, less those beyond the
+ *   FOR_EACH_NEAR(i, px, py, pz, radius, j) { ... } END_EACH_NEAR
+ * visits the same j in the same order as FOR_EACH_NEIGHBOUR(px, py, pz, radius, j) does, less those beyond the
  * largest radius (every walk's radius is at most that), so every sum is the same to the bit; it leaves out
  * the cells' ranges and the candidates that lie farther (half of them with CELL_REACH 2 in 2D, nine in ten
  * with CELL_REACH 1 in 3D). A particle with more than NEAR_CAPACITY near (every particle where
@@ -197,7 +238,7 @@ MPS_INLINE void walkColumn(const int k, const int cx, const int cy, const int cz
     const long end_ = listed_ ? NEAR_AT(i, nearCount[i]) : runEnd_;                         \
     for (long m_ = begin_; m_ < end_; m_ += listed_ ? NEAR_BLOCK : 1) {                     \
         const int j = listed_ ? nearList[m_] : (int)m_;
-#define FOR_EACH_NEAR(i, px, py, pz, j) { CELLS_IN_REACH_(px, py, pz) NEAR_IN_CELLS_(i, j)
+#define FOR_EACH_NEAR(i, px, py, pz, radius, j) { CELLS_IN_REACH_(px, py, pz, radius) NEAR_IN_CELLS_(i, j)
 #define END_EACH_NEAR \
     }                 \
     END_EACH_COLUMN_  \

@@ -20,7 +20,7 @@ MPS_INLINE mps_acc matrixFreeRowTimes(const int i, __global const REAL* x, __glo
     if (!equationRow[i]) return diagonal * v[i];
     const REAL xi = x[i], yi = y[i], zi = z[i], re2 = reLaplacian * reLaplacian;
     mps_acc sum = 0;
-    FOR_EACH_NEAR(i, xi, yi, zi, j)
+    FOR_EACH_NEAR(i, xi, yi, zi, reLaplacian, j)
         if (j == i) {
             sum += diagonal * v[i];
             continue;

@@ -29,7 +29,7 @@ __kernel void explicitStep(const int count, __global const REAL* x, __global con
         mps_acc lap[3] = {0, 0, 0};
 #ifdef HAS_VISCOSITY
         const REAL re2 = reLaplacian * reLaplacian;
-        FOR_EACH_NEIGHBOUR(xi, yi, zi, j)
+        FOR_EACH_NEIGHBOUR(xi, yi, zi, reLaplacian, j)
             /* All that the pair takes, read before any test (pressureSource says why; 0.99 -> 0.86 ms). */
             const REAL dx = x[j] - xi, dy = y[j] - yi, dz = Z_OFFSET(z, j, zi);
             const REAL du = u[j] - ui, dv = v[j] - vi, dw = w[j] - wi;
@@ -124,7 +124,7 @@ __kernel void shiftParticles(const int count, __global const REAL* x, __global c
     if (type[i] == MPS_FLUID) {
         const REAL re2 = re * re;
         mps_shift_sum sum = {0, {0, 0, 0}, {0, 0, 0}, {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}};
-        FOR_EACH_NEIGHBOUR(xi, yi, zi, j)
+        FOR_EACH_NEIGHBOUR(xi, yi, zi, re, j)
             if (j == i) continue;
             const REAL dx = x[j] - xi, dy = y[j] - yi, dz = Z_OFFSET(z, j, zi);
             const REAL r2 = dx * dx + dy * dy + dz * dz;
@@ -164,7 +164,7 @@ __kernel void numberDensity(const int count, __global const REAL* x, __global co
     mps_density_sum sum = {0, {0, 0, 0}};
     int nearby = 0; /* the list of the particles near i (grid.cl), i itself included */
     int alone = 1;
-    FOR_EACH_NEIGHBOUR(xi, yi, zi, j)
+    FOR_EACH_NEIGHBOUR(xi, yi, zi, largestRadius, j)
         const REAL dx = xi - x[j], dy = yi - y[j], dz = -Z_OFFSET(z, j, zi);
         const REAL r2 = dx * dx + dy * dy + dz * dz;
         if (j != i && r2 < near2) alone = 0;
@@ -214,7 +214,7 @@ __kernel void pressureSource(const int count, __global const REAL* x, __global c
         const REAL re = rate ? reNumberDensity : reGradient;
         const REAL re2 = (divergence || rate) ? re * re : 0;
         const REAL rowRe2 = inEquation ? reLaplacian * reLaplacian : 0;
-        FOR_EACH_NEAR(i, xi, yi, zi, j)
+        FOR_EACH_NEAR(i, xi, yi, zi, max(re, reLaplacian), j)
             /* All that the pair takes, read before any test: one trip to memory a candidate instead of up to
              * three one after the other, where the warp waits for the slowest of its work-items (on an H200
              * 1.42 -> 1.38 ms a step for the seed tank; the same in correctByPressure made it slower). */
@@ -260,7 +260,7 @@ __kernel void correctByPressure(const int count, __global const REAL* x, __globa
         REAL reference = mps_gradient_reference(PRESSURE_GRADIENT, p[i]);
         mps_gradient_sums sums = {{0, 0, 0}, {0, 0, 0}}; /* one walk: p_min is taken at its end */
         mps_acc correction[6] = {0, 0, 0, 0, 0, 0};
-        FOR_EACH_NEAR(i, xi, yi, zi, j)
+        FOR_EACH_NEAR(i, xi, yi, zi, reGradient, j)
             if (j == i || !mps_gradient_takes(type[j], surface[j])) continue;
             const REAL dx = x[j] - xi, dy = y[j] - yi, dz = Z_OFFSET(z, j, zi);
             const REAL r2 = dx * dx + dy * dy + dz * dz;

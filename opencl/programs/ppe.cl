@@ -21,7 +21,7 @@ __kernel void surfacePressure(const int count, __global const REAL* x, __global 
     if (surface[i] && type[i] == MPS_FLUID) {
         const REAL xi = x[i], yi = y[i], zi = z[i], pi = p[i], re2 = reGradient * reGradient;
         mps_surface_sum sum = mps_surface_sum_zero();
-        FOR_EACH_NEAR(i, xi, yi, zi, j)
+        FOR_EACH_NEAR(i, xi, yi, zi, reGradient, j)
             if (j == i || !mps_gradient_takes(type[j], surface[j])) continue;
             const REAL dx = x[j] - xi, dy = y[j] - yi, dz = Z_OFFSET(z, j, zi);
             const REAL r2 = dx * dx + dy * dy + dz * dz;
@@ -101,7 +101,7 @@ __kernel void fillRows(const int count, __global const REAL* x, __global const R
     mps_acc diagonal = 0, known = 0; /* known: sum of c w_ij p_s,j over the surface neighbours */
     mps_acc offDiagonal = 0;         /* -sum of the stored off-diagonal entries, in their order */
     int diagonalEntry = -1;
-    FOR_EACH_NEAR(i, xi, yi, zi, j)
+    FOR_EACH_NEAR(i, xi, yi, zi, reLaplacian, j)
         if (j == i) {
             diagonalEntry = e++;
             continue;
@@ -138,6 +138,9 @@ __kernel void fillRows(const int count, __global const REAL* x, __global const R
 #error "fillRows's lanes: a power of two up to 32 (a bit each in a mask), whole rows in a work-group"
 #endif
 #define ROWS_A_GROUP (FILL_GROUP / ROW_LANES)
+#if defined(COLUMN_ORDER) && !defined(FILL_ROWS_WHOLE_COLUMNS)
+#define FILL_ROWS_RUNS_
+#endif
 
 /* GPUs: ROW_LANES work-items a row. They take the walk's candidates ROW_LANES at a time (a chunk), so that
  * the entries a chunk finds are written by neighbouring work-items into neighbouring words; one work-item a
@@ -156,6 +159,9 @@ __kernel __attribute__((reqd_work_group_size(FILL_GROUP, 1, 1))) void fillRows(
     __global int* reached) {
     __local uint taking[ROWS_A_GROUP][3]; /* per row and chunk (mod 3): the lanes that write an entry */
     __local int chunks[ROWS_A_GROUP], diagonalSlot[ROWS_A_GROUP];
+#ifdef FILL_ROWS_RUNS_
+    __local int runs[ROWS_A_GROUP][WALK_COLUMNS][2]; /* each column's run cut to the radius, [begin, end) */
+#endif
     __local mps_acc sum[FILL_GROUP];
     const int lid = get_local_id(0), lane = lid % ROW_LANES, row = lid / ROW_LANES;
     const int i = (int)(get_global_id(0) / ROW_LANES);
@@ -169,13 +175,27 @@ __kernel __attribute__((reqd_work_group_size(FILL_GROUP, 1, 1))) void fillRows(
      * range of its slots, as pressureSource counted the row; else the cells' columns. */
     const int listed = inEquation && NEAR_CAPACITY > 0 && nearCount[i] <= NEAR_CAPACITY;
     const int columns = listed ? 1 : WALK_COLUMNS;
+    const REAL re2 = reLaplacian * reLaplacian;
+#ifdef FILL_ROWS_RUNS_
+    for (int k = lane; k < WALK_COLUMNS; k += ROW_LANES) {
+        int begin = 0, end = 0;
+        if (inEquation && !listed)
+            walkColumnWithin(k, xi, yi, zi, reLaplacian, cx, cy, cz, gridX, gridY, cellSize, nx, ny, nz, cellStart,
+                             COLUMN_AXIS_, &begin, &end);
+        runs[row][k][0] = begin;
+        runs[row][k][1] = end;
+    }
+    barrier(CLK_LOCAL_MEM_FENCE);
+#endif
     if (lane == 0) {
         int q = 0, begin = 0, end = listed ? nearCount[i] : 0;
         for (int k = 0; inEquation && k < columns; ++k) {
             if (!listed) {
+#ifdef FILL_ROWS_RUNS_
+                begin = runs[row][k][0];
+                end = runs[row][k][1];
+#else
                 walkColumn(k, cx, cy, cz, nx, ny, nz, cellStart, &begin, &end);
-#if defined(COLUMN_ORDER) && !defined(FILL_ROWS_WHOLE_COLUMNS)
-                trimRun(COLUMN_AXIS_, COLUMN_AT_(xi, yi, zi), cellSize, &begin, &end);
 #endif
             }
             q += (end - begin + ROW_LANES - 1) / ROW_LANES;
@@ -187,7 +207,6 @@ __kernel __attribute__((reqd_work_group_size(FILL_GROUP, 1, 1))) void fillRows(
     int longest = 0;
     for (int r = 0; r < ROWS_A_GROUP; ++r) longest = max(longest, chunks[r]);
 
-    const REAL re2 = reLaplacian * reLaplacian;
     mps_acc diagonal = 0, offDiagonal = 0, known = 0; /* this lane's; known: sum of c w_ij p_s,j (surface j) */
     int e = inEquation ? rowStart[i] : 0, k = 0, m0 = 0, end = 0;
     for (int q = 0; q < longest; ++q) {
@@ -196,9 +215,11 @@ __kernel __attribute__((reqd_work_group_size(FILL_GROUP, 1, 1))) void fillRows(
                 m0 = 0;
                 end = nearCount[i];
             } else {
+#ifdef FILL_ROWS_RUNS_
+                m0 = runs[row][k][0];
+                end = runs[row][k][1];
+#else
                 walkColumn(k, cx, cy, cz, nx, ny, nz, cellStart, &m0, &end);
-#if defined(COLUMN_ORDER) && !defined(FILL_ROWS_WHOLE_COLUMNS)
-                trimRun(COLUMN_AXIS_, COLUMN_AT_(xi, yi, zi), cellSize, &m0, &end);
 #endif
             }
         }

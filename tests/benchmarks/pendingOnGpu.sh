@@ -70,6 +70,16 @@
 #    seed tank, launch profile on, 0 then 2. Section 11 measured on an H200 (RESULTS.md, "the seed's tank at its
 #    resolution for 10 s"): the one-work-item walks -1.23 ms a step, fillRows +1.77 ms. Predicted: fillRows as with
 #    0 (2.90 ms), the other walks as with 1, the step 24.1 -> ~22.9 ms with the profile.
+# 13. fillRows's columns cut to the Laplacian's radius (CLMPS_COLUMN_ORDER=1: ppe.cl's FILL_ROWS_RUNS_, each column's
+#    run found once a row by a lane, two searches, and left out where its nearest side is past the radius) against
+#    whole columns (2, then the default): the seed tank, launch profile on, 2 then 1. fillRows is bound by its
+#    candidates (~100 instructions a lane a chunk of 32), and the cut leaves ~12.5 of the 27 cells' volume (the
+#    column's slab of 18 less the corners' and sides' parts past the radius). Predicted: fillRows 2.9 -> ~1.5 ms on
+#    an H200, the step -1.4 ms. With it, section 1 against main before the walks were cut to their own radius
+#    (build-device/v-5-before-walk-radius.tar, git archive 926feee): correctByPressure over 2.1 l0 in cells of
+#    3.5 l0 takes 0.6 of its run, predicted 0.87 -> ~0.6 ms; the other walks are at the largest radius already.
+#    Measured on an H200 (RESULTS.md, 2026-12-25, afternoon): fillRows 2.89 -> 2.01 ms, correctByPressure 0.87 ->
+#    0.69, the step 15.05 -> 14.02 ms without the profile; 1 is the default since.
 # Sections to run: the arguments (default 1 5; then 2 3, then 4, each a call of its own). Measured (RESULTS.md,
 # 2026-12-24): 1, 5 and (in the afternoon) 2, 3 on an H200, 4 on an H100; in the evening 1, 6, 7, 8, 9 on an H200;
 # 10 and 11 (night, with the 10 s seed-tank run); 12 on an H100 (2026-12-24, late night: step 25.14 -> 24.05 ms, the
@@ -234,6 +244,9 @@ column_order_runs() {  # ORDERS...
 [[ "$sections" == *" 11 "* ]] &&
     echo "== 11. the cells' particles in the column's order or not, the seed tank to 0.03 s, launch profile on" &&
     column_order_runs 0 1
+[[ "$sections" == *" 13 "* ]] &&
+    echo "== 13. fillRows's columns whole or cut to the radius, the seed tank to 0.03 s, launch profile on" &&
+    column_order_runs 2 1
 [[ "$sections" == *" 12 "* ]] &&
     echo "== 12. the column order for all walks but fillRows or not, the seed tank to 0.03 s, launch profile on" &&
     column_order_runs 0 2

@@ -196,17 +196,20 @@ TEST(OpenClBackend, NumberDensityAndSurfaceMatchTheReference) {
 static std::map<std::string, std::string> movingTank3D();
 
 // The matrix after a step, in 2D and 3D, in this device's layout and in a GPU's (CLMPS_LAYOUT=gpu: fillRows
-// with ROW_LANES work-items a row): the same entries in the same order, the values and sources to rounding.
+// with ROW_LANES work-items a row), there with fillRows's columns cut to the Laplacian's radius (the default) and
+// whole (CLMPS_COLUMN_ORDER=2): the same entries in the same order, the values and sources to rounding. (A column
+// cut too short leaves entries of its rows unwritten: the test fails, or the download does.)
 TEST(OpenClBackend, PressureMatrixMatchesTheReference) {
-    for (const char* layout : {"device", "gpu"}) {
+    for (const char* layout : {"device", "gpu", "gpu, fillRows's columns whole"}) {
         for (const std::filesystem::path& dir :
              {tutorial("damBreak2D"), test::writeCase("opencl-3d-matrix", movingTank3D())}) {
             const CaseSetup s(dir);
             SCOPED_TRACE(s.c.name + ", layout " + layout);
             ReferenceBackend reference(s.k);
             std::unique_ptr<Backend> device;
-            if (std::string(layout) == "gpu") {
+            if (std::string(layout) != "device") {
                 const ScopedEnvironment gpu("CLMPS_LAYOUT", "gpu");
+                const ScopedEnvironment runs("CLMPS_COLUMN_ORDER", std::string(layout) == "gpu" ? "1" : "2");
                 device = openCl(s);
             } else {
                 device = openCl(s);
@@ -594,11 +597,11 @@ TEST(OpenClBackend, StepsInTheGpuLayoutMatchTheReference) {
     CaseSetup tank = multigrid(CaseSetup(test::writeCase("opencl-3d-gpu-layout", movingTank3D())), "CG");
     tank.k.model.solver.multigrid = multigridDefaults("coarseFirst");
     // With the lists, then with every level of the 3D hierarchy in its own launches, as a large case's (the
-    // fused ones of one sweep), then with the cells' particles in the cell's order (0) and with fillRows also
-    // searching the columns' runs (1): by default (2) every walk but fillRows searches them.
+    // fused ones of one sweep), then with the cells' particles in the cell's order (0) and with fillRows walking
+    // its columns whole (2): by default (1) every walk searches the columns' runs for the part within its radius.
     for (const auto& [variable, value] : {std::pair{"CLMPS_NEAR_LISTS", "1"},
                                           std::pair{"CLMPS_MULTIGRID_ONE_LAUNCH_CELLS", "0"},
-                                          std::pair{"CLMPS_COLUMN_ORDER", "0"}, std::pair{"CLMPS_COLUMN_ORDER", "1"}}) {
+                                          std::pair{"CLMPS_COLUMN_ORDER", "0"}, std::pair{"CLMPS_COLUMN_ORDER", "2"}}) {
         SCOPED_TRACE(std::string(variable) + "=" + value);
         const ScopedEnvironment setting(variable, value);
         const Difference t = runBoth(tank, 30, 5e-4, "double");
