@@ -138,6 +138,8 @@ __kernel void fillRows(const int count, __global const REAL* x, __global const R
 #error "fillRows's lanes: a power of two up to 32 (a bit each in a mask), whole rows in a work-group"
 #endif
 #define ROWS_A_GROUP (FILL_GROUP / ROW_LANES)
+/* In the column's order (grid.cl's COLUMN_ORDER) fillRows takes each column's run cut to the Laplacian's radius
+ * (walkColumnWithin), unless FILL_ROWS_WHOLE_COLUMNS (a benchmark's switch: the whole runs). */
 #if defined(COLUMN_ORDER) && !defined(FILL_ROWS_WHOLE_COLUMNS)
 #define FILL_ROWS_RUNS_
 #endif
@@ -160,7 +162,9 @@ __kernel __attribute__((reqd_work_group_size(FILL_GROUP, 1, 1))) void fillRows(
     __local uint taking[ROWS_A_GROUP][3]; /* per row and chunk (mod 3): the lanes that write an entry */
     __local int chunks[ROWS_A_GROUP], diagonalSlot[ROWS_A_GROUP];
 #ifdef FILL_ROWS_RUNS_
-    __local int runs[ROWS_A_GROUP][WALK_COLUMNS][2]; /* each column's run cut to the radius, [begin, end) */
+    /* Each column's run cut to the radius: it begins at runBegin, and its candidates are the row's
+     * [runStart[k], runStart[k + 1]) when the runs are laid end to end. */
+    __local int runBegin[ROWS_A_GROUP][WALK_COLUMNS], runStart[ROWS_A_GROUP][WALK_COLUMNS + 1];
 #endif
     __local mps_acc sum[FILL_GROUP];
     const int lid = get_local_id(0), lane = lid % ROW_LANES, row = lid / ROW_LANES;
@@ -174,58 +178,68 @@ __kernel __attribute__((reqd_work_group_size(FILL_GROUP, 1, 1))) void fillRows(
     /* Where numberDensity listed the row's near particles (NEAR_CAPACITY, grid.cl) the walk is the list, one
      * range of its slots, as pressureSource counted the row; else the cells' columns. */
     const int listed = inEquation && NEAR_CAPACITY > 0 && nearCount[i] <= NEAR_CAPACITY;
-    const int columns = listed ? 1 : WALK_COLUMNS;
     const REAL re2 = reLaplacian * reLaplacian;
 #ifdef FILL_ROWS_RUNS_
+    /* The row's columns found once, by a lane each, and cut to the Laplacian's radius; the lanes then take the
+     * runs end to end, ROW_LANES candidates a chunk across the runs' ends, so that no chunk is part empty but the
+     * last (each lane searching the runs itself cost more than the candidates it saved). */
     for (int k = lane; k < WALK_COLUMNS; k += ROW_LANES) {
         int begin = 0, end = 0;
-        if (inEquation && !listed)
+        if (listed && k == 0)
+            end = nearCount[i];
+        else if (inEquation && !listed)
             walkColumnWithin(k, xi, yi, zi, reLaplacian, cx, cy, cz, gridX, gridY, cellSize, nx, ny, nz, cellStart,
                              COLUMN_AXIS_, &begin, &end);
-        runs[row][k][0] = begin;
-        runs[row][k][1] = end;
+        runBegin[row][k] = begin;
+        runStart[row][k + 1] = end - begin; /* the lengths, added up below */
     }
     barrier(CLK_LOCAL_MEM_FENCE);
-#endif
+    if (lane == 0) {
+        runStart[row][0] = 0;
+        for (int k = 0; k < WALK_COLUMNS; ++k) runStart[row][k + 1] += runStart[row][k];
+        chunks[row] = (runStart[row][WALK_COLUMNS] + ROW_LANES - 1) / ROW_LANES;
+        taking[row][0] = 0;
+    }
+#else
+    const int columns = listed ? 1 : WALK_COLUMNS;
     if (lane == 0) {
         int q = 0, begin = 0, end = listed ? nearCount[i] : 0;
         for (int k = 0; inEquation && k < columns; ++k) {
-            if (!listed) {
-#ifdef FILL_ROWS_RUNS_
-                begin = runs[row][k][0];
-                end = runs[row][k][1];
-#else
-                walkColumn(k, cx, cy, cz, nx, ny, nz, cellStart, &begin, &end);
-#endif
-            }
+            if (!listed) walkColumn(k, cx, cy, cz, nx, ny, nz, cellStart, &begin, &end);
             q += (end - begin + ROW_LANES - 1) / ROW_LANES;
         }
         chunks[row] = q;
         taking[row][0] = 0;
     }
+#endif
     barrier(CLK_LOCAL_MEM_FENCE);
     int longest = 0;
     for (int r = 0; r < ROWS_A_GROUP; ++r) longest = max(longest, chunks[r]);
 
     mps_acc diagonal = 0, offDiagonal = 0, known = 0; /* this lane's; known: sum of c w_ij p_s,j (surface j) */
-    int e = inEquation ? rowStart[i] : 0, k = 0, m0 = 0, end = 0;
+    int e = inEquation ? rowStart[i] : 0, k = 0;
+#ifndef FILL_ROWS_RUNS_
+    int m0 = 0, end = 0;
+#endif
     for (int q = 0; q < longest; ++q) {
+#ifdef FILL_ROWS_RUNS_
+        const int at = q * ROW_LANES + lane; /* the lane's place among the row's candidates */
+        while (k + 1 < WALK_COLUMNS && runStart[row][k + 1] <= at) ++k;
+        const int m = runBegin[row][k] + at - runStart[row][k];
+        const int candidate = inEquation && at < runStart[row][WALK_COLUMNS];
+#else
         for (; inEquation && m0 >= end && k < columns; ++k) {
             if (listed) {
                 m0 = 0;
                 end = nearCount[i];
             } else {
-#ifdef FILL_ROWS_RUNS_
-                m0 = runs[row][k][0];
-                end = runs[row][k][1];
-#else
                 walkColumn(k, cx, cy, cz, nx, ny, nz, cellStart, &m0, &end);
-#endif
             }
         }
         const int m = m0 + lane;
         m0 += ROW_LANES;
         const int candidate = inEquation && m < end;
+#endif
         const int j = candidate && listed ? nearList[NEAR_AT(i, m)] : m;
         int entry = candidate && j == i;
         REAL a = 0;
