@@ -41,7 +41,8 @@ class DevicePressureSolver {
           n_(n),
           groups_(program.partialsFor(n)),
           fused_(program.partialPerItem),
-          oneLaunchRows_(countFromEnvironment("CLMPS_ONE_LAUNCH_ROWS", 0)) {
+          oneLaunchRows_(countFromEnvironment("CLMPS_ONE_LAUNCH_ROWS", 0)),
+          earlyWaits_(countFromEnvironment("CLMPS_EARLY_WAITS", 2)) {
         for (cl::Buffer* b :
              {&x_, &b_, &r_, &r0_, &p_, &q_, &s_, &t_, &y_[0], &y_[1], &z_, &inverseDiagonal_})
             *b = program.buffer<Acc>(n);
@@ -117,7 +118,26 @@ class DevicePressureSolver {
                          y_[0]);  // beta = 0: p = r
             if (multigrid_) multigrid_->apply(A, p_, y_[0], true);
         }
+        // The residuals (r.r) read so far: of the last iteration read and of the one before it (the start's first).
+        double lastRead = static_cast<double>(scalarsRead_[S_RR]), beforeLastRead = 0;
+        std::size_t earlyWaits = 0;
         for (int it = 1; it <= settings_.maxIter; ++it) {
+            // The residual comes back one iteration behind (below), so the loop runs one iteration past
+            // convergence: a whole iteration, 6 % of the seed tank's step. Where the last two residuals read
+            // predict (at their rate) that the iteration in flight has converged, the host waits for it before it
+            // sends the next: the device then idles for one read instead of running that iteration. At most twice
+            // a solve (earlyWaits_), so that a residual that stalls near the stop costs no more than two reads.
+            if (it > 2 && earlyWaits < earlyWaits_ && beforeLastRead > 0 &&
+                lastRead * (lastRead / beforeLastRead) <= stop) {
+                ++earlyWaits;
+                const int inFlight = (it - 1) % 2;
+                read_[inFlight].wait();
+                const double rr = static_cast<double>(residual_[inFlight]);
+                if (!(rr > stop)) {  // converged, or not finite
+                    report.iterations = it - 1;
+                    break;
+                }
+            }
             // BiCGSTAB's y alternates between two buffers: the direction for
             // the next iteration is made at the end of this one, and an
             // iteration taken back needs its own y.
@@ -129,14 +149,16 @@ class DevicePressureSolver {
                 bicgIteration(A, x, y, yNext);
             report.iterations = it;
             // The residual of this iteration comes back while the next one runs:
-            // the device never waits for the host, at the cost of one iteration
-            // past convergence.
+            // the device does not wait for the host (but where the wait above
+            // takes it), at the cost of one iteration past convergence.
             const int slot = it % 2;
             program_.queue.enqueueReadBuffer(scalars_, CL_FALSE, S_RR * sizeof(Acc), sizeof(Acc),
                                              residual_.data() + slot, nullptr, &read_[slot]);
             if (it > 1) {
                 read_[1 - slot].wait();
-                if (!(static_cast<double>(residual_[1 - slot]) > stop)) {  // converged, or not finite
+                beforeLastRead = lastRead;
+                lastRead = static_cast<double>(residual_[1 - slot]);
+                if (!(lastRead > stop)) {  // converged, or not finite
                     // CG's extra iteration only lowers the error; BiCGSTAB's can raise it: take it back.
                     if (!cg) program_.run("bicgUndo", n_, n, scalars_, y, z_, x);
                     report.iterations = it - (cg ? 0 : 1);
@@ -236,6 +258,9 @@ class DevicePressureSolver {
     // 2.78 against 1.83 ms a solve, freeSloshing2D 12.0 against 5.2; RESULTS.md, 2026-12-24, evening), and a
     // CPU device runs a work-group on one core. CLMPS_ONE_LAUNCH_ROWS sets it, for the benchmarks and the tests.
     const std::size_t oneLaunchRows_;
+    // The waits for a residual foretold to have converged, at most, a solve (the loop in solve). 2 by default;
+    // CLMPS_EARLY_WAITS=0 keeps the residual one iteration behind throughout, for the benchmarks.
+    const std::size_t earlyWaits_;
     double bb_ = 0;
     std::vector<Acc> scalarsRead_;  // the scalars as trueResidual last read them
     cl::Buffer x_, b_, r_, r0_, p_, q_, s_, t_, y_[2], z_, inverseDiagonal_, partial_, scalars_;

@@ -311,7 +311,8 @@ TEST(OpenClBackend, SolversAgreeWithTheDirectSolve) {
 // CG with Jacobi in a GPU's layout, in one launch for the whole solve (cgOneGroup, a benchmark switch, off by
 // default since an H200 timed it slower; in work-groups of 256 and of 1,024, NVIDIA's default) and in launches
 // per iteration (CLMPS_ONE_LAUNCH_ROWS=0): the same solution, and the one launch stops at the iteration that
-// converged, where the per-iteration loop reads the residual one iteration behind.
+// converged, where the per-iteration loop reads the residual one iteration behind: it stops there too where the
+// residuals' rate foretold it and it waited for that iteration's, else one past it.
 TEST(OpenClBackend, CgInOneLaunchAgreesWithTheLaunchesPerIteration) {
     const auto [sys, aggregates] = firstPressureSystem(CaseSetup(tutorial("hydrostaticTank2D")), 2e-4);
     PressureSolverSettings settings;
@@ -336,7 +337,8 @@ TEST(OpenClBackend, CgInOneLaunchAgreesWithTheLaunchesPerIteration) {
                 report[one] = openClSolve(device(precision), settings, sys, p[one], lanes, &aggregates);
                 EXPECT_TRUE(report[one].converged) << one << " residual " << report[one].finalResidual;
             }
-            EXPECT_EQ(report[1].iterations + 1, report[0].iterations);
+            EXPECT_GE(report[0].iterations, report[1].iterations);
+            EXPECT_LE(report[0].iterations, report[1].iterations + 1);
             if (std::string(precision) == "double") {
                 EXPECT_NEAR(report[1].iterations, cpu.iterations, 1 + cpu.iterations / 20);
                 EXPECT_NEAR(relativeResidual(sys, p[1]), report[1].finalResidual, 1e-3 * report[1].finalResidual);
