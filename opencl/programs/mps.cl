@@ -164,7 +164,11 @@ __kernel void numberDensity(const int count, __global const REAL* x, __global co
     mps_density_sum sum = {0, {0, 0, 0}};
     int nearby = 0; /* the list of the particles near i (grid.cl), i itself included */
     int alone = 1;
-    FOR_EACH_NEIGHBOUR(xi, yi, zi, largestRadius, j)
+    /* The walk's radius: the largest where it lists the near particles, else the number density's (in the
+     * column's order a walk takes only its radius's part of a column: the seed tank's 2.1 l0 in cells of 3.5 l0,
+     * 0.6 of it). A particle with no other within it is walked again over the largest radius, for `alone`. */
+    const REAL walkRadius = NEAR_CAPACITY > 0 && listNear ? largestRadius : min(re, largestRadius);
+    FOR_EACH_NEIGHBOUR(xi, yi, zi, walkRadius, j)
         const REAL dx = xi - x[j], dy = yi - y[j], dz = -Z_OFFSET(z, j, zi);
         const REAL r2 = dx * dx + dy * dy + dz * dz;
         if (j != i && r2 < near2) alone = 0;
@@ -177,6 +181,12 @@ __kernel void numberDensity(const int count, __global const REAL* x, __global co
         if (j == i || r2 >= re2) continue;
         mps_density_add(&sum, KERNEL, re, r2, dx, dy, dz);
     END_EACH_NEIGHBOUR
+    if (alone && walkRadius < largestRadius) {
+        FOR_EACH_NEIGHBOUR(xi, yi, zi, largestRadius, j)
+            const REAL dx = xi - x[j], dy = yi - y[j], dz = -Z_OFFSET(z, j, zi);
+            if (j != i && dx * dx + dy * dy + dz * dz < near2) alone = 0;
+        END_EACH_NEIGHBOUR
+    }
 #if NEAR_CAPACITY > 0
     nearCount[i] = listNear ? nearby : NEAR_CAPACITY + 1; /* more than a list holds: walk the cells */
 #endif

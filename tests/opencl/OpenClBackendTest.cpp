@@ -724,6 +724,46 @@ TEST(OpenClBackend, TellsSprayFromTheCoupledFluid) {
     EXPECT_NEAR(got.maxCoupledSpeed, want.maxCoupledSpeed, 1e-4);
 }
 
+// Spray is a fluid particle with no other within the largest radius, whatever the number density's: two drops
+// 3 l0 apart (past the number density's 2.1 l0, within the Laplacian's 3.5 l0) are coupled to each other, a third
+// far from them is not. In this device's layout and in a GPU's, where numberDensity walks its own radius and walks
+// a particle with no other within it again over the largest.
+TEST(OpenClBackend, TellsSprayByTheLargestRadius) {
+    auto files = smallCase2D();
+    files["system/mpsSchemes"] += "radii { numberDensity 2.1; gradient 2.1; laplacian 3.5; }\n";
+    files["system/particleDict"] += "domain { min (-0.1 -0.1); max (0.3 0.5); }\n";
+    for (const char* layout : {"device", "gpu"}) {
+        SCOPED_TRACE(std::string("layout ") + layout);
+        CaseSetup s(writeCase(std::string("opencl-spray-") + layout, files));
+        std::vector<std::size_t> fluid;
+        for (std::size_t i = 0; i < s.particles.size(); ++i)
+            if (s.particles.type[i] == MPS_FLUID) fluid.push_back(i);
+        const double l0 = s.k.model.spacing;
+        // One above the other: a GPU's walks search a column along y (grid.cl's COLUMN_ORDER) within their radius.
+        const double pair[2][2] = {{0.05, 0.3}, {0.05, 0.3 + 3 * l0}}, lone[2] = {0.2, 0.4};
+        for (int d = 0; d < 3; ++d) {
+            const std::size_t i = fluid[d];
+            s.particles.x[i] = d < 2 ? pair[d][0] : lone[0];
+            s.particles.y[i] = d < 2 ? pair[d][1] : lone[1];
+            s.particles.u[i] = 0;
+            s.particles.v[i] = d < 2 ? 2 : 3;  // the lone drop is the fastest
+        }
+        std::unique_ptr<Backend> device;
+        {
+            const ScopedEnvironment gpu("CLMPS_LAYOUT", std::string(layout) == "gpu" ? "gpu" : "device");
+            device = openCl(s);
+        }
+        ReferenceBackend reference(s.k);
+        reference.setState(s.particles);
+        device->setState(s.particles);
+        const StepReport got = device->advance(2e-4, {}), want = reference.advance(2e-4, {});
+        EXPECT_NEAR(want.maxFluidSpeed, 3 - 9.81 * 2e-4, 1e-6);
+        EXPECT_NEAR(got.maxFluidSpeed, want.maxFluidSpeed, 1e-5);
+        EXPECT_NEAR(want.maxCoupledSpeed, 2 - 9.81 * 2e-4, 1e-3);  // the pair's, not the lone drop's
+        EXPECT_NEAR(got.maxCoupledSpeed, want.maxCoupledSpeed, 1e-5);
+    }
+}
+
 // Issue 12, finding 12: a run on the device takes the same fluid particles out
 // at the same steps as the reference, and goes on with the rest.
 TEST(OpenClBackend, TakesOutTheSameLostParticlesAsTheReference) {
