@@ -80,6 +80,10 @@
 #    3.5 l0 takes 0.6 of its run, predicted 0.87 -> ~0.6 ms; the other walks are at the largest radius already.
 #    Measured on an H200 (RESULTS.md, 2026-12-25, afternoon): fillRows 2.89 -> 2.01 ms, correctByPressure 0.87 ->
 #    0.69, the step 15.05 -> 14.02 ms without the profile; 1 is the default since.
+# 14. (section 1 with build-device/v-7-before-density-radius.tar, git archive 35c58ee) numberDensity over its own
+#    radius along the column, the largest only for a particle with no other within it (80d0119): in the seed tank
+#    the number density's 2.1 l0 in cells of 3.5 l0, 0.6 of the run, as correctByPressure's (which took 21 % off).
+#    Predicted: numberDensity 664 -> ~525 us on an H200, the step -0.14 ms.
 # Sections to run: the arguments (default 1 5; then 2 3, then 4, each a call of its own). Measured (RESULTS.md,
 # 2026-12-24): 1, 5 and (in the afternoon) 2, 3 on an H200, 4 on an H100; in the evening 1, 6, 7, 8, 9 on an H200;
 # 10 and 11 (night, with the 10 s seed-tank run); 12 on an H100 (2026-12-24, late night: step 25.14 -> 24.05 ms, the
