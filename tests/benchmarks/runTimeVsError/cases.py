@@ -222,6 +222,32 @@ CASES = {
                        ("multigrid", {"preconditioner": "multigrid"})],
         },
     },
+    # The free first mode in the seed's closed 3D tank (tutorials/freeSloshing3D), the 2D case's metrics and targets,
+    # at the tutorial's -coarse l0 = 0.01 m (141,360 particles: a GPU in minutes a point; the seed's 0.005 m is for a
+    # grid of its own). "coarse" is this 2-core machine's, at 0.02 m.
+    "freeSloshing3D": {
+        "tutorial": "freeSloshing3D",
+        "around": {"spacing": 0.01},
+        "metrics": "freeSloshing",
+        "endTime": 7.1,
+        "controlDict": ["startFrom startTime;", "writeInterval 1000;"],
+        "errors": ["frequencyError", "amplitudeLost"],
+        "targets": {"frequencyError": 0.01, "amplitudeLost": 0.5},
+        "grids": {
+            # In the order they matter, for a GPU call that may end before the grid does: the density term held at
+            # a 2e-3 s step as in freeSloshing2D (issue 13), the cheaper solve, and double.
+            "full": [
+                ("old default", {}),
+                ("referenceDeltaT 2e-3", {"referenceDeltaT": 2e-3}),
+                ("tolerance 1e-3", {"tolerance": 1e-3}),
+                ("double", {"precision": "double"}),
+            ],
+            "coarse": [
+                ("spacing 0.02", {"spacing": 0.02}),
+                ("spacing 0.02, referenceDeltaT 2e-3", {"spacing": 0.02, "referenceDeltaT": 2e-3}),
+            ],
+        },
+    },
     # The seed's sloshing tank (tutorials/sloshing3D, for a GPU; SLOSHING_HISTORY): each run of a grid takes
     # ~5 minutes of an H100 (12,000 steps at ~25 ms), so a grid a call.
     "sloshing3D": {**SLOSHING_HISTORY, "grids": {
