@@ -122,6 +122,18 @@ SLOSHING_HISTORY_GRID = [
 ]
 
 
+# The free first mode's run and metrics (caseMetrics freeSloshing), five periods: its frequency against the linear
+# theory's and the swing it keeps over four periods, with issue 13's targets (the frequency within 1 %, half the swing
+# kept).
+FREE_SLOSHING = {
+    "metrics": "freeSloshing",
+    "endTime": 7.1,
+    "controlDict": ["startFrom startTime;", "writeInterval 1000;"],
+    "errors": ["frequencyError", "amplitudeLost"],
+    "targets": {"frequencyError": 0.01, "amplitudeLost": 0.5},
+}
+
+
 CASES = {
     # Still water 0.2 m deep (validation: HydrostaticTank2D.ProbesGiveTheHydrostaticPressure).
     "hydrostaticTank2D": {
@@ -194,12 +206,7 @@ CASES = {
     # "around"; its frequency against the linear theory's and the swing it keeps over four periods.
     "freeSloshing2D": {
         "tutorial": "freeSloshing2D",
-        "metrics": "freeSloshing",
-        "endTime": 7.1,
-        "controlDict": ["startFrom startTime;", "writeInterval 1000;"],
-        "errors": ["frequencyError", "amplitudeLost"],
-        # Issue 13's targets: the frequency within 1 %, half the swing kept.
-        "targets": {"frequencyError": 0.01, "amplitudeLost": 0.5},
+        **FREE_SLOSHING,
         "grids": {
             "full": [
                 ("old default", {}),
@@ -228,11 +235,7 @@ CASES = {
     "freeSloshing3D": {
         "tutorial": "freeSloshing3D",
         "around": {"spacing": 0.01},
-        "metrics": "freeSloshing",
-        "endTime": 7.1,
-        "controlDict": ["startFrom startTime;", "writeInterval 1000;"],
-        "errors": ["frequencyError", "amplitudeLost"],
-        "targets": {"frequencyError": 0.01, "amplitudeLost": 0.5},
+        **FREE_SLOSHING,
         "grids": {
             # In the order they matter, for a GPU call that may end before the grid does: the density term held at
             # a 2e-3 s step as in freeSloshing2D (issue 13), the cheaper solve, and double.
