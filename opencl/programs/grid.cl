@@ -91,9 +91,11 @@ MPS_INLINE void trimRun(__global const REAL* c, const REAL at, const REAL reach,
 /* A walk's place along the column and how far along it the walk looks: its radius, at most the cells' width. */
 #define COLUMN_AT_DECLARED_(px, py, pz, radius) \
     const REAL columnAt_ = COLUMN_AT_(px, py, pz), columnReach_ = min((REAL)(radius), cellSize);
+#define RADIUS_CUTS_WALKS 1 /* a walk's radius leaves out the candidates past it along the column */
 #else
 #define COLUMN_RUN_(first, last, begin, end) const int begin = cellStart[first], end = cellStart[(last) + 1];
 #define COLUMN_AT_DECLARED_(px, py, pz, radius)
+#define RADIUS_CUTS_WALKS 0 /* a walk takes its cells whole, whatever its radius */
 #endif
 
 /* clang-format off: the loop macros are laid out by hand */

@@ -164,10 +164,11 @@ __kernel void numberDensity(const int count, __global const REAL* x, __global co
     mps_density_sum sum = {0, {0, 0, 0}};
     int nearby = 0; /* the list of the particles near i (grid.cl), i itself included */
     int alone = 1;
-    /* The walk's radius: the largest where it lists the near particles, else the number density's (in the
-     * column's order a walk takes only its radius's part of a column: the seed tank's 2.1 l0 in cells of 3.5 l0,
-     * 0.6 of it). A particle with no other within it is walked again over the largest radius, for `alone`. */
-    const REAL walkRadius = NEAR_CAPACITY > 0 && listNear ? largestRadius : min(re, largestRadius);
+    /* The walk's radius: the number density's where the radius cuts the walk (in the column's order a walk takes
+     * only its radius's part of a column: the seed tank's 2.1 l0 in cells of 3.5 l0, 0.6 of it) and the walk lists
+     * no near particles; else the largest, which costs nothing more. A particle with no other within the number
+     * density's radius is walked again over the largest, for `alone`. */
+    const REAL walkRadius = RADIUS_CUTS_WALKS && !(NEAR_CAPACITY > 0 && listNear) ? re : largestRadius;
     FOR_EACH_NEIGHBOUR(xi, yi, zi, walkRadius, j)
         const REAL dx = xi - x[j], dy = yi - y[j], dz = -Z_OFFSET(z, j, zi);
         const REAL r2 = dx * dx + dy * dy + dz * dz;
